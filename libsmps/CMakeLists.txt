@@ -1,0 +1,43 @@
+# libsmps, in three layers so that the numerics depend on nothing but Eigen,
+# SuiteSparse and OpenMP:
+#   smps_core   particles, kernels, neighbours, operators, PPE, step, run
+#   smps_io     file observers: VTU/PVD and CSV frames, diagnostics.csv, run.json
+#   smps_scene  protobuf scene (smps.v1.Scene) -> SceneSetup, --set overrides
+file(GLOB SMPS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB SMPS_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+file(GLOB SMPS_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.cpp)
+
+add_library(smps_core ${SMPS_CORE_SOURCES})
+add_library(smps::core ALIAS smps_core)
+target_include_directories(smps_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(smps_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE CHOLMOD::CHOLMOD)
+target_compile_options(smps_core PRIVATE -Wall -Wextra)
+
+add_library(smps_io ${SMPS_IO_SOURCES})
+add_library(smps::io ALIAS smps_io)
+target_link_libraries(smps_io PUBLIC smps_core)
+target_compile_options(smps_io PRIVATE -Wall -Wextra)
+
+add_library(smps_scene ${SMPS_SCENE_SOURCES})
+add_library(smps::scene ALIAS smps_scene)
+target_link_libraries(smps_scene PUBLIC smps_core smps_messages)
+target_compile_options(smps_scene PRIVATE -Wall -Wextra)
+
+install(TARGETS smps_core smps_io smps_scene smps_messages EXPORT smpsTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/smps DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${CMAKE_BINARY_DIR}/messages/cpp/smps DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.pb.h")
+install(EXPORT smpsTargets NAMESPACE smps:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smps)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/smpsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/smpsConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smps)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/smpsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smpsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/smpsConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smps)

@@ -1,0 +1,1 @@
+# smps-service: built by the service issue
