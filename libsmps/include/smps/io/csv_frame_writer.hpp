@@ -1,0 +1,51 @@
+#pragma once
+// Plain-text frames: frames/frame_NNNNNN.csv with the columns asked for,
+// among x,y,u,v,p,n,kind,free_surface in that order (kind 0 fluid, 1 wall,
+// 2 dummy), and frames/index.csv listing frame,step,time.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "smps/io/frame_content.hpp"
+#include "smps/run.hpp"
+
+namespace smps {
+
+template <int Dim>
+class CsvFrameWriter {
+ public:
+  explicit CsvFrameWriter(FrameContent content);
+  // Returns the number of rows written; throws std::runtime_error when the
+  // file cannot be written.
+  std::size_t write(const ParticleSet<Dim>& particles, const std::filesystem::path& file);
+  // The header line, without the newline.
+  std::string header() const;
+
+ private:
+  FrameContent content_;
+  std::vector<std::uint32_t> selected_;
+  std::string text_;
+};
+
+template <int Dim>
+class CsvFrameObserver : public RunObserver<Dim> {
+ public:
+  CsvFrameObserver(std::filesystem::path out_dir, FrameContent content);
+  ~CsvFrameObserver() override;
+  CsvFrameObserver(const CsvFrameObserver&) = delete;
+  CsvFrameObserver& operator=(const CsvFrameObserver&) = delete;
+  void on_output(const Simulation<Dim>& sim, const OutputEvent& event) override;
+
+ private:
+  std::filesystem::path out_dir_;
+  CsvFrameWriter<Dim> writer_;
+  std::FILE* index_ = nullptr;
+};
+
+extern template class CsvFrameWriter<2>;
+extern template class CsvFrameWriter<3>;
+extern template class CsvFrameObserver<2>;
+extern template class CsvFrameObserver<3>;
+
+}  // namespace smps

@@ -1,0 +1,55 @@
+#pragma once
+// run.json: how a run ended and what it cost, for scripts and benchmarks.
+// Keys: status (running|completed|failed|stopped), reason, scene, method,
+// steps, sim_time, wall_seconds, ppe_seconds, seconds_per_particle_step,
+// frames, particles {fluid, wall, dummy}.
+#include <filesystem>
+#include <string>
+
+#include "smps/run.hpp"
+
+namespace smps {
+
+struct RunRecord {
+  std::string status = "running";
+  std::string reason;
+  std::string scene;
+  std::string method;
+  long steps = 0;
+  double sim_time = 0.0;
+  double wall_seconds = 0.0;
+  double ppe_seconds = 0.0;
+  double seconds_per_particle_step = 0.0;
+  long frames = 0;
+  std::size_t fluid = 0, wall = 0, dummy = 0;
+};
+
+// "completed", "failed", ... as run.json spells them.
+const char* run_status_name(RunStatus status);
+
+// The record of a finished (or failed, or stopped) run.
+RunRecord make_run_record(const SceneSetup& setup, const RunSummary& summary);
+
+// Writes `file` through a temporary and a rename; throws std::runtime_error.
+void write_run_json(const std::filesystem::path& file, const RunRecord& record);
+
+// The JSON text itself.
+std::string to_json(const RunRecord& record);
+
+// Observer: writes run.json with status "running" at the start (so that a
+// crash leaves a trace) and the final record at the finish.
+template <int Dim>
+class RunJsonObserver : public RunObserver<Dim> {
+ public:
+  explicit RunJsonObserver(std::filesystem::path file) : file_(std::move(file)) {}
+  void on_start(const Simulation<Dim>& sim) override;
+  void on_finish(const Simulation<Dim>& sim, const RunSummary& summary) override;
+
+ private:
+  std::filesystem::path file_;
+};
+
+extern template class RunJsonObserver<2>;
+extern template class RunJsonObserver<3>;
+
+}  // namespace smps

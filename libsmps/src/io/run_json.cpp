@@ -1,0 +1,128 @@
+#include "smps/io/run_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "atomic_file.hpp"
+#include "text_number.hpp"
+
+namespace smps {
+
+namespace {
+
+void append_json_string(std::string& out, const std::string& s) {
+  out += '"';
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+          out += escaped;
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+}
+
+// JSON has no NaN or infinity; a failed run may produce them.
+void append_json_number(std::string& out, double v) {
+  if (std::isfinite(v)) io_detail::append_number(out, v);
+  else out += "null";
+}
+
+}  // namespace
+
+const char* run_status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Failed: return "failed";
+    case RunStatus::Stopped: return "stopped";
+  }
+  return "unknown";
+}
+
+RunRecord make_run_record(const SceneSetup& setup, const RunSummary& summary) {
+  RunRecord r;
+  r.status = run_status_name(summary.status);
+  r.reason = summary.reason;
+  r.scene = setup.name;
+  r.method = to_string(setup.numerics.method);
+  r.steps = summary.steps;
+  r.sim_time = summary.sim_time;
+  r.wall_seconds = summary.wall_seconds;
+  r.ppe_seconds = summary.ppe_seconds;
+  r.seconds_per_particle_step = summary.seconds_per_particle_step();
+  r.frames = summary.frames;
+  r.fluid = summary.fluid;
+  r.wall = summary.wall;
+  r.dummy = summary.dummy;
+  return r;
+}
+
+std::string to_json(const RunRecord& r) {
+  std::string j = "{\n  \"status\": ";
+  append_json_string(j, r.status);
+  j += ",\n  \"reason\": ";
+  append_json_string(j, r.reason);
+  j += ",\n  \"scene\": ";
+  append_json_string(j, r.scene);
+  j += ",\n  \"method\": ";
+  append_json_string(j, r.method);
+  j += ",\n  \"steps\": ";
+  io_detail::append_integer(j, r.steps);
+  j += ",\n  \"sim_time\": ";
+  append_json_number(j, r.sim_time);
+  j += ",\n  \"wall_seconds\": ";
+  append_json_number(j, r.wall_seconds);
+  j += ",\n  \"ppe_seconds\": ";
+  append_json_number(j, r.ppe_seconds);
+  j += ",\n  \"seconds_per_particle_step\": ";
+  append_json_number(j, r.seconds_per_particle_step);
+  j += ",\n  \"frames\": ";
+  io_detail::append_integer(j, r.frames);
+  j += ",\n  \"particles\": {\"fluid\": ";
+  io_detail::append_integer(j, r.fluid);
+  j += ", \"wall\": ";
+  io_detail::append_integer(j, r.wall);
+  j += ", \"dummy\": ";
+  io_detail::append_integer(j, r.dummy);
+  j += "}\n}\n";
+  return j;
+}
+
+void write_run_json(const std::filesystem::path& file, const RunRecord& record) {
+  io_detail::write_file_atomically(file, to_json(record));
+}
+
+template <int Dim>
+void RunJsonObserver<Dim>::on_start(const Simulation<Dim>& sim) {
+  RunRecord r;
+  r.status = run_status_name(RunStatus::Running);
+  r.scene = sim.setup().name;
+  r.method = to_string(sim.setup().numerics.method);
+  r.steps = sim.step_count();
+  r.sim_time = sim.time();
+  r.fluid = sim.particles().count(ParticleKind::Fluid);
+  r.wall = sim.particles().count(ParticleKind::Wall);
+  r.dummy = sim.particles().count(ParticleKind::Dummy);
+  write_run_json(file_, r);
+}
+
+template <int Dim>
+void RunJsonObserver<Dim>::on_finish(const Simulation<Dim>& sim, const RunSummary& summary) {
+  write_run_json(file_, make_run_record(sim.setup(), summary));
+}
+
+template class RunJsonObserver<2>;
+template class RunJsonObserver<3>;
+
+}  // namespace smps
