@@ -2,6 +2,7 @@
 // reject a scene before a run can fail in obscure ways.
 #include "smps/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -238,6 +239,16 @@ void check_walls(Problems& p, const SceneSetup& s) {
     }
     if (w.layers < 1) p.add(at + ".layers", "must be >= 1, got " + std::to_string(w.layers));
     if (w.dummy_layers < 0) p.add(at + ".dummy_layers", "must be >= 0, got " + std::to_string(w.dummy_layers));
+    // A fluid particle 0.5 l0 from the wet face must find wall or dummy
+    // particles across its whole support, or the wall looks like a free
+    // surface and the fluid leaks through it.
+    const double support = std::max({s.numerics.density_kernel.radius, s.numerics.laplacian_kernel.radius,
+                                     s.numerics.gradient_kernel.radius});
+    const int needed = static_cast<int>(std::ceil(support - 0.5 - 1e-9));
+    if (w.layers >= 1 && w.dummy_layers >= 0 && w.layers + w.dummy_layers < needed)
+      p.add(at + ".dummy_layers", "layers + dummy_layers = " + std::to_string(w.layers + w.dummy_layers) +
+                                      " is too thin for the widest kernel support (" + number(support) +
+                                      " l0); use at least " + std::to_string(needed) + " in total");
     p.vector(at + ".velocity", w.velocity);
   }
 }

@@ -1,9 +1,11 @@
 // A scene file on disk: read, parse, override, convert, and place each
 // validation problem at the line that set the field (or at the --set that did).
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "field_location.hpp"
 #include "field_path.hpp"
@@ -61,6 +63,12 @@ LoadedScene load_scene(const std::string& path, const std::vector<std::string>& 
       p.line = at.line;
       p.column = at.column;
     }
+    // In file order, so that fixing from the top down works; problems
+    // without a line (missing fields, overrides) last.
+    std::stable_sort(placed.begin(), placed.end(), [](const SceneProblem& a, const SceneProblem& b) {
+      const auto key = [](const SceneProblem& p) { return std::tuple(p.line == 0, p.line, p.column); };
+      return key(a) < key(b);
+    });
     throw SceneError(path, std::move(placed));
   }
   return loaded;

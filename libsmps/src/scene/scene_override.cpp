@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "field_path.hpp"
+#include "field_suggestion.hpp"
 #include "smps/scene/scene_loader.hpp"
 
 namespace smps {
@@ -38,34 +39,11 @@ std::string upper(std::string_view s) {
   return u;
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string unknown_field_message(const pb::Descriptor* type, const std::string& name) {
-  std::string best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  std::string all;
-  for (int i = 0; i < type->field_count(); ++i) {
-    const std::string& candidate = type->field(i)->name();
-    all += (all.empty() ? "" : ", ") + candidate;
-    const std::size_t d = edit_distance(name, candidate);
-    if (d < best_distance) best_distance = d, best = candidate;
-  }
-  std::string message = "unknown field \"" + name + "\" in " + type->full_name();
-  if (best_distance <= std::max<std::size_t>(2, name.size() / 3)) return message + " (did you mean \"" + best + "\"?)";
-  return message + "; its fields are " + all;
+  const std::string message = "unknown field \"" + name + "\" in " + type->full_name();
+  const std::string suggestion = scene_detail::closest_field(type, name);
+  if (!suggestion.empty()) return message + " (did you mean \"" + suggestion + "\"?)";
+  return message + "; its fields are " + scene_detail::field_names(type);
 }
 
 std::string enum_values(const pb::EnumDescriptor* e) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <vector>
 
+#include "field_suggestion.hpp"
 #include "smps/scene/scene_error.hpp"
 #include "smps/scene/scene_loader.hpp"
 
@@ -39,8 +40,38 @@ std::size_t offset_of(std::string_view text, int line, int column) {
   return pos;
 }
 
+// "fluid[1].ball" -> "fluid.ball": types do not depend on the index.
+std::string strip_index(const std::string& path) {
+  std::string out;
+  bool inside = false;
+  for (char c : path) {
+    if (c == '[') inside = true;
+    else if (c == ']') inside = false;
+    else if (!inside) out += c;
+  }
+  return out;
+}
+
 bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool is_ident(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Adds what protobuf's message leaves out: a likely spelling for an unknown
+// field, and that an error at the very end means something was not closed.
+void explain(SceneProblem& p, std::string_view text, int line, int column) {
+  static const std::string unknown = "has no field named \"";
+  if (const auto at = p.message.find(unknown); at != std::string::npos && !p.field.empty()) {
+    const std::size_t start = at + unknown.size();
+    const std::string name = p.message.substr(start, p.message.find('"', start) - start);
+    const std::size_t dot = p.field.rfind('.');
+    const std::string parent = dot == std::string::npos ? "" : p.field.substr(0, dot);
+    if (const pb::Descriptor* type = message_type_at(v1::Scene::descriptor(), strip_index(parent))) {
+      const std::string suggestion = closest_field(type, name);
+      if (!suggestion.empty()) p.message.append(" Did you mean \"").append(suggestion).append("\"?");
+    }
+  }
+  if (line >= 0 && text.find_first_not_of(" \t\r\n", offset_of(text, line, std::max(column, 0))) == std::string_view::npos)
+    p.message += " (the text ends here: is a closing '}' missing?)";
+}
 
 }  // namespace
 
@@ -62,7 +93,7 @@ std::string field_path_at(std::string_view text, int line, int column, const pb:
   auto child_path = [&](Level& level, const std::string& name) {
     std::string path = level.path.empty() ? name : level.path + "." + name;
     const pb::FieldDescriptor* f = level.type ? level.type->FindFieldByName(name) : nullptr;
-    if (f && f->is_repeated()) path += "[" + std::to_string(level.seen[name]++) + "]";
+    if (f && f->is_repeated()) path.append("[").append(std::to_string(level.seen[name]++)).append("]");
     return std::pair{path, f};
   };
 
@@ -124,6 +155,7 @@ v1::Scene parse_scene_text_located(std::string_view text, const std::string& sou
       p.field = field_path_at(text, e.line, e.column, v1::Scene::descriptor());
     }
     p.message = e.message;
+    explain(p, text, e.line, e.column);
     problems.push_back(std::move(p));
   }
   if (problems.empty()) problems.push_back({0, 0, "", "not a valid smps.v1.Scene in protobuf text format"});
