@@ -274,10 +274,10 @@ void check_output(Problems& p, const SceneSetup& s) {
     const std::string at = "output.diagnostics[" + std::to_string(i) + "]";
     switch (g.kind) {
       case DiagnosticKind::DropletWidth:
-      case DiagnosticKind::ContactWidth:
         p.positive(at + ".reference_length", g.reference_length);
         p.positive(at + ".reference_speed", g.reference_speed);
         break;
+      case DiagnosticKind::ContactWidth:
       case DiagnosticKind::SurgeFront:
         p.positive(at + ".reference_length", g.reference_length);
         break;

@@ -196,7 +196,7 @@ class Converter {
     // need them written.
     const bool needs_length = g.kind == DiagnosticKind::DropletWidth || g.kind == DiagnosticKind::ContactWidth ||
                               g.kind == DiagnosticKind::SurgeFront;
-    const bool needs_speed = g.kind == DiagnosticKind::DropletWidth || g.kind == DiagnosticKind::ContactWidth;
+    const bool needs_speed = g.kind == DiagnosticKind::DropletWidth;
     if (d.has_kind() && needs_length && !d.has_reference_length())
       problem(at + ".reference_length", "is required for " + kind_name + " (m)");
     if (d.has_kind() && needs_speed && !d.has_reference_speed())
