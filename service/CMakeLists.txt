@@ -1,1 +1,14 @@
-# smps-service: built by the service issue
+# smps-service: the library on the LCM bus. Everything but main() is in
+# smps_service_lib so that the tests drive the same code in-process.
+file(GLOB SMPS_SERVICE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+
+add_library(smps_service_lib STATIC ${SMPS_SERVICE_SOURCES})
+target_include_directories(smps_service_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(smps_service_lib PUBLIC smps_core smps_io smps_scene smps_messages spdlog::spdlog PkgConfig::LCM)
+target_compile_options(smps_service_lib PRIVATE -Wall -Wextra)
+
+add_executable(smps-service main.cpp)
+target_link_libraries(smps-service PRIVATE smps_service_lib)
+target_compile_options(smps-service PRIVATE -Wall -Wextra)
+set_target_properties(smps-service PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS smps-service RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,29 @@
+#include "bus_log_sink.hpp"
+
+#include <chrono>
+
+#include "smps/v1/service.pb.h"
+
+namespace smps::service {
+
+BusLogSink::BusLogSink(Publisher& publisher, std::string service_id)
+    : publisher_(&publisher), service_id_(std::move(service_id)) {}
+
+void BusLogSink::detach() {
+  std::lock_guard lock(mutex_);
+  publisher_ = nullptr;
+}
+
+void BusLogSink::sink_it_(const spdlog::details::log_msg& message) {
+  if (publisher_ == nullptr) return;
+  v1::LogLine line;
+  line.set_service_id(service_id_);
+  line.set_timestamp_us(
+      std::chrono::duration_cast<std::chrono::microseconds>(message.time.time_since_epoch()).count());
+  const auto level = spdlog::level::to_string_view(message.level);
+  line.set_level(level.data(), level.size());
+  line.set_message(message.payload.data(), message.payload.size());
+  publisher_->send(publisher_->channels().log, line);
+}
+
+}  // namespace smps::service

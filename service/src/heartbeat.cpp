@@ -1,0 +1,50 @@
+#include "heartbeat.hpp"
+
+namespace smps::service {
+
+Heartbeat::Heartbeat(StatusBoard& board, Publisher& publisher, std::string service_id,
+                     std::chrono::milliseconds period)
+    : board_(board), publisher_(publisher), service_id_(std::move(service_id)), period_(period),
+      thread_([this] { loop(); }) {}
+
+Heartbeat::~Heartbeat() { stop(); }
+
+void Heartbeat::beat() {
+  std::lock_guard order(beat_mutex_);
+  v1::Status status = board_.read();
+  const auto stats = publisher_.stats();
+  status.set_service_id(service_id_);
+  status.set_sequence(++sequence_);
+  status.set_timestamp_us(std::chrono::duration_cast<std::chrono::microseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count());
+  status.set_frames_published(stats.frames_published - baseline_.frames_published);
+  status.set_frames_dropped(stats.frames_dropped - baseline_.frames_dropped);
+  publisher_.send(publisher_.channels().status, status);
+}
+
+void Heartbeat::restart_frame_counters() {
+  std::lock_guard order(beat_mutex_);
+  baseline_ = publisher_.stats();
+}
+
+void Heartbeat::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void Heartbeat::loop() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    lock.unlock();
+    beat();
+    lock.lock();
+    wake_.wait_for(lock, period_, [this] { return stopping_; });
+  }
+}
+
+}  // namespace smps::service

@@ -1,0 +1,15 @@
+#pragma once
+// SetParameters, applied to a running simulation all or nothing: the
+// changes are made on a copy of the run's scene (so that they are checked
+// like any scene), then handed to the simulation's setters; if a setter
+// refuses, the ones already applied are put back.
+#include "smps/scene/scene_loader.hpp"
+#include "smps/simulation.hpp"
+#include "smps/v1/service.pb.h"
+
+namespace smps::service {
+
+// Returns the scene as it now stands. Throws CommandError naming the field.
+LoadedScene apply_parameters(Simulation<2>& sim, const LoadedScene& current, const v1::SetParameters& parameters);
+
+}  // namespace smps::service

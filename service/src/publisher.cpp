@@ -1,0 +1,104 @@
+#include "publisher.hpp"
+
+#include <google/protobuf/message_lite.h>
+
+#include "frame_encoder.hpp"
+
+namespace smps::service {
+
+Publisher::Publisher(Bus& bus, Channels channels, std::size_t queue_capacity)
+    : bus_(bus), channels_(std::move(channels)), capacity_(queue_capacity), thread_([this] { loop(); }) {}
+
+Publisher::~Publisher() { stop(std::chrono::milliseconds(500)); }
+
+void Publisher::send(const std::string& channel, const google::protobuf::MessageLite& message) {
+  std::string bytes = message.SerializeAsString();
+  std::lock_guard lock(mutex_);
+  if (stopping_ && !thread_.joinable()) return;
+  if (queue_.size() >= capacity_) {
+    queue_.pop_front();
+    ++stats_.messages_dropped;
+  }
+  queue_.push_back({channel, std::move(bytes)});
+  wake_.notify_one();
+}
+
+void Publisher::offer_frame(FrameSnapshot frame, std::size_t chunk_bytes) {
+  std::lock_guard lock(mutex_);
+  if (frame_) ++stats_.frames_dropped;
+  frame_ = PendingFrame{std::move(frame), chunk_bytes};
+  wake_.notify_one();
+}
+
+void Publisher::offer_snapshot(FrameSnapshot frame, std::size_t chunk_bytes) {
+  std::lock_guard lock(mutex_);
+  if (snapshot_) ++stats_.frames_dropped;
+  snapshot_ = PendingFrame{std::move(frame), chunk_bytes};
+  wake_.notify_one();
+}
+
+bool Publisher::idle_locked() const { return queue_.empty() && !frame_ && !snapshot_ && !busy_; }
+
+bool Publisher::flush(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  return drained_.wait_for(lock, timeout, [this] { return idle_locked() || !thread_.joinable(); });
+}
+
+void Publisher::stop(std::chrono::milliseconds drain) {
+  flush(drain);
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    wake_.notify_all();
+  }
+  if (thread_.joinable()) thread_.join();
+}
+
+PublisherStats Publisher::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+void Publisher::loop() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return stopping_ || !queue_.empty() || frame_ || snapshot_; });
+    if (stopping_) return;
+    busy_ = true;
+    // Small messages first: a reply must not wait behind a large frame.
+    if (!queue_.empty()) {
+      std::deque<Outgoing> batch;
+      batch.swap(queue_);
+      lock.unlock();
+      std::uint64_t failures = 0;
+      for (const auto& message : batch)
+        if (!bus_.publish(message.channel, message.bytes)) ++failures;
+      lock.lock();
+      stats_.send_failures += failures;
+    } else {
+      std::optional<PendingFrame> pending;
+      pending.swap(snapshot_ ? snapshot_ : frame_);
+      lock.unlock();
+      publish_frame(*pending);
+      lock.lock();
+    }
+    busy_ = false;
+    if (idle_locked()) drained_.notify_all();
+  }
+}
+
+void Publisher::publish_frame(const PendingFrame& pending) {
+  const auto chunks = encode_frame(pending.frame, pending.chunk_bytes);
+  std::uint64_t bytes = 0, failures = 0;
+  for (const auto& chunk : chunks) {
+    if (!bus_.publish(channels_.frame, chunk)) ++failures;
+    bytes += chunk.size();
+  }
+  std::lock_guard lock(mutex_);
+  ++stats_.frames_published;
+  stats_.frame_bytes += bytes;
+  stats_.chunks_published += chunks.size();
+  stats_.send_failures += failures;
+}
+
+}  // namespace smps::service

@@ -1,0 +1,44 @@
+#pragma once
+// The run thread: takes commands from the inbox between steps, carries them
+// out, publishes their replies, and keeps a free run stepping. It is the
+// only thread that touches the simulation.
+#include <atomic>
+#include <thread>
+
+#include "command_inbox.hpp"
+#include "command_processor.hpp"
+#include "heartbeat.hpp"
+#include "publisher.hpp"
+#include "status_board.hpp"
+
+namespace smps::service {
+
+class RunLoop {
+ public:
+  RunLoop(CommandInbox& inbox, CommandProcessor& processor, Publisher& publisher, StatusBoard& board,
+          Heartbeat& heartbeat);
+  ~RunLoop();
+  RunLoop(const RunLoop&) = delete;
+  RunLoop& operator=(const RunLoop&) = delete;
+
+  // Stops the run in progress (its recording is completed), publishes the
+  // final status and ends the thread.
+  void stop();
+
+ private:
+  void loop();
+  void take_command(const std::string& bytes);
+  void after_change();
+
+  CommandInbox& inbox_;
+  CommandProcessor& processor_;
+  Publisher& publisher_;
+  StatusBoard& board_;
+  Heartbeat& heartbeat_;
+  std::atomic<bool> stopping_{false};
+  v1::State last_state_ = v1::IDLE;
+  const void* last_session_ = nullptr;
+  std::thread thread_;
+};
+
+}  // namespace smps::service

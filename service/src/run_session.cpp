@@ -1,0 +1,221 @@
+#include "run_session.hpp"
+
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "frame_fields.hpp"
+#include "parameter_update.hpp"
+
+namespace smps::service {
+namespace {
+
+constexpr long kMaxStepsPerCommand = 10'000'000;
+
+Vec3 to_vec3(const v1::Vector& v) { return {v.x(), v.y(), v.z()}; }
+
+// The scene as run (after overrides), beside the files smps-run writes, so
+// that a recording can be run again.
+void write_scene_text(const std::filesystem::path& dir, const v1::Scene& scene) {
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(scene, &text);
+  std::ofstream(dir / "scene.pbtxt") << text;
+}
+
+}  // namespace
+
+RunSession::RunSession(RunRequest request, Publisher& publisher)
+    : request_(std::move(request)),
+      bus_(publisher, request_.run_id, request_.publish),
+      state_(request_.lockstep ? v1::WAITING_FOR_STEP : v1::RUNNING) {
+  try {
+    sim_ = std::make_unique<Simulation<kDim>>(request_.scene.setup);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError{v1::INVALID_SCENE, argument_error(e.what()).field, e.what()};
+  } catch (const std::bad_alloc&) {
+    throw CommandError{v1::TOO_MANY_PARTICLES, "spacing", "not enough memory for the scene's particles"};
+  } catch (const std::exception& e) {
+    throw CommandError{v1::INVALID_SCENE, "", e.what()};
+  }
+  run_ = std::make_unique<Run<kDim>>(*sim_);
+  run_->add_observer(&tracker_);
+  run_->add_observer(&bus_);
+}
+
+void RunSession::open_recording() {
+  if (!request_.record_dir || !file_observers_.empty()) return;
+  try {
+    file_observers_ = make_file_observers<kDim>(request_.scene.setup, *request_.record_dir);
+    write_scene_text(*request_.record_dir, request_.scene.message);
+  } catch (const std::exception& e) {
+    file_observers_.clear();
+    throw CommandError{v1::INVALID_ARGUMENT, "record_dir",
+                       "cannot record into " + request_.record_dir->string() + ": " + e.what()};
+  }
+  for (auto& observer : file_observers_) run_->add_observer(observer.get());
+}
+
+RunSession::~RunSession() {
+  // A session dropped while active still leaves a complete recording; one
+  // that never began (refused after it was built) leaves nothing.
+  if (begun_ && active()) stop("service shutting down");
+}
+
+template <class Action>
+void RunSession::guarded(Action&& action) {
+  // Run catches what the step throws; an observer that throws (a recording
+  // that cannot be written) ends the run here instead of the service.
+  try {
+    if (!action()) settle_after_run_ended();
+  } catch (const std::exception& e) {
+    state_ = v1::FAILED;
+    reason_ = e.what();
+    try {
+      run_->stop(reason_);
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+void RunSession::begin() {
+  // stop_at = now: starts the run (observers, frame 0) without a step.
+  begun_ = true;
+  guarded([&] { return run_->advance(sim_->time()); });
+}
+
+bool RunSession::active() const {
+  return state_ == v1::RUNNING || state_ == v1::PAUSED || state_ == v1::WAITING_FOR_STEP;
+}
+
+void RunSession::settle_after_run_ended() {
+  const auto& summary = run_->summary();
+  reason_ = summary.reason;
+  switch (summary.status) {
+    case RunStatus::Completed: state_ = v1::FINISHED; break;
+    case RunStatus::Failed: state_ = v1::FAILED; break;
+    case RunStatus::Stopped: state_ = v1::STOPPED; break;
+    case RunStatus::Running: break;
+  }
+}
+
+void RunSession::advance() {
+  if (state_ != v1::RUNNING) return;
+  guarded([&] { return run_->advance(); });
+}
+
+void RunSession::step(const v1::Step& step, const std::atomic<bool>& cancel) {
+  if (!active()) throw CommandError{v1::NO_RUN, "", "run " + run_id() + " is over (" + v1::State_Name(state_) + ")"};
+  if (state_ == v1::RUNNING)
+    throw CommandError{v1::WRONG_STATE, "", "step needs a lockstep or paused run; run " + run_id() + " is running"};
+  if (step.target_case() == v1::Step::kUntilTime) {
+    if (!std::isfinite(step.until_time()))
+      throw CommandError{v1::INVALID_ARGUMENT, "step.until_time", "must be a finite time"};
+    const double target = step.until_time();
+    // As Run::advance_to, with a way out for a shutdown.
+    const double tolerance = 1e-9 * setup().output.output_interval;
+    guarded([&] {
+      bool going = true;
+      while (going && !cancel && sim_->time() < target - tolerance) going = run_->advance(target);
+      return going;
+    });
+  } else {
+    const long steps = step.target_case() == v1::Step::kSteps ? step.steps() : 1;
+    if (steps < 1 || steps > kMaxStepsPerCommand)
+      throw CommandError{v1::INVALID_ARGUMENT, "step.steps",
+                         "must be between 1 and " + std::to_string(kMaxStepsPerCommand)};
+    guarded([&] {
+      bool going = true;
+      for (long i = 0; i < steps && going && !cancel; ++i) going = run_->advance();
+      return going;
+    });
+  }
+  if (state_ == v1::FAILED) throw CommandError{v1::RUN_FAILED, "", "run " + run_id() + " failed: " + reason_};
+}
+
+void RunSession::pause() {
+  if (!active()) throw CommandError{v1::NO_RUN, "", "run " + run_id() + " is over (" + v1::State_Name(state_) + ")"};
+  if (lockstep())
+    throw CommandError{v1::WRONG_STATE, "", "a lockstep run advances only on step commands; there is nothing to pause"};
+  state_ = v1::PAUSED;
+}
+
+void RunSession::resume() {
+  if (!active()) throw CommandError{v1::NO_RUN, "", "run " + run_id() + " is over (" + v1::State_Name(state_) + ")"};
+  if (lockstep()) throw CommandError{v1::WRONG_STATE, "", "a lockstep run advances only on step commands"};
+  state_ = v1::RUNNING;
+}
+
+void RunSession::stop(const std::string& reason) {
+  if (!active()) throw CommandError{v1::NO_RUN, "", "run " + run_id() + " is over (" + v1::State_Name(state_) + ")"};
+  guarded([&] {
+    run_->stop(reason);
+    return false;
+  });
+}
+
+void RunSession::set_parameters(const v1::SetParameters& parameters) {
+  if (!active()) throw CommandError{v1::NO_RUN, "", "run " + run_id() + " is over (" + v1::State_Name(state_) + ")"};
+  std::optional<PublishSettings> publish;
+  if (parameters.has_publish()) {
+    try {
+      publish = updated_publish_settings(bus_.settings(), parameters.publish(), setup().dimension);
+    } catch (const PublishError& e) {
+      throw CommandError{v1::INVALID_ARGUMENT, e.field, e.message};
+    }
+  }
+  // All or nothing: the simulation's parameters first (they can be refused),
+  // the publishing settings once those are in.
+  request_.scene = apply_parameters(*sim_, request_.scene, parameters);
+  if (publish) bus_.change_settings(*publish, sim_->time());
+}
+
+void RunSession::set_wall_motion(const v1::SetWallMotion& motion) {
+  if (!active()) throw CommandError{v1::NO_RUN, "", "run " + run_id() + " is over (" + v1::State_Name(state_) + ")"};
+  const auto& groups = sim_->particles().group_names;
+  if (sim_->particles().group_index(motion.group()) < 0) {
+    std::string known;
+    for (const auto& g : groups) known += (known.empty() ? "" : ", ") + g;
+    throw CommandError{v1::INVALID_ARGUMENT, "set_wall_motion.group",
+                       "no wall group '" + motion.group() + "' (groups: " + (known.empty() ? "none" : known) + ")"};
+  }
+  try {
+    sim_->set_wall_velocity(motion.group(), to_vec3(motion.velocity()));
+  } catch (const std::invalid_argument& e) {
+    throw argument_error(e.what(), "set_wall_motion.velocity");
+  }
+}
+
+void RunSession::snapshot(const v1::Snapshot& snapshot) {
+  FrameSelection selection;
+  selection.float64 = snapshot.precision() == v1::FLOAT64;
+  selection.include_walls = true;
+  if (snapshot.fields_size() == 0) {
+    selection.fields = default_frame_fields(setup().dimension);
+    selection.fields.insert(selection.fields.end(), {"group", "id"});
+  } else {
+    selection.fields.assign(snapshot.fields().begin(), snapshot.fields().end());
+    if (auto problem = check_frame_fields(selection.fields, setup().dimension); !problem.empty())
+      throw CommandError{v1::INVALID_ARGUMENT, "snapshot.fields", problem};
+  }
+  bus_.publish_snapshot(*sim_, selection);
+}
+
+v1::StepResult RunSession::result() const {
+  v1::StepResult result;
+  result.set_step(sim_->step_count());
+  result.set_time(sim_->time());
+  result.set_dt(tracker_.last_step().dt);
+  const auto forces = sim_->wall_forces();
+  const auto& groups = sim_->particles().group_names;
+  for (std::size_t g = 0; g < groups.size() && g < forces.size(); ++g) {
+    auto* force = result.add_wall_forces();
+    force->set_group(groups[g]);
+    force->mutable_force()->set_x(forces[g][0]);
+    force->mutable_force()->set_y(forces[g][1]);
+  }
+  return result;
+}
+
+}  // namespace smps::service

@@ -1,0 +1,93 @@
+#pragma once
+// One run inside the service: the simulation, its Run, the observers that
+// record it to files and put it on the bus, and the run's state (running,
+// paused, waiting for a step, over). Everything here is called from the run
+// thread only; errors a client can cause are thrown as CommandError.
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bus_observer.hpp"
+#include "command_error.hpp"
+#include "publish_settings.hpp"
+#include "publisher.hpp"
+#include "smps/io/output_folder.hpp"
+#include "smps/run.hpp"
+#include "smps/scene/scene_loader.hpp"
+#include "smps/simulation.hpp"
+#include "step_tracker.hpp"
+
+namespace smps::service {
+
+inline constexpr int kDim = 2;  // the dimension the library instantiates and tests
+
+struct RunRequest {
+  std::string run_id;
+  LoadedScene scene;
+  bool lockstep = false;
+  PublishSettings publish;
+  std::optional<std::filesystem::path> record_dir;
+};
+
+class RunSession {
+ public:
+  // Builds the particles (may take a while for a large scene). Throws
+  // CommandError for a scene the library refuses.
+  RunSession(RunRequest request, Publisher& publisher);
+  ~RunSession();
+
+  // Creates the record folder's writers, if the request has one. Throws
+  // CommandError when the folder cannot be made.
+  void open_recording();
+  // Emits the start and frame 0 (the initial state) without stepping.
+  void begin();
+
+  const std::string& run_id() const { return request_.run_id; }
+  const SceneSetup& setup() const { return request_.scene.setup; }
+  const Simulation<kDim>& simulation() const { return *sim_; }
+  bool lockstep() const { return request_.lockstep; }
+  const std::optional<std::filesystem::path>& record_dir() const { return request_.record_dir; }
+  v1::State state() const { return state_; }
+  const std::string& reason() const { return reason_; }
+  // Running, paused or waiting for a step (not over).
+  bool active() const;
+  // The run thread should keep stepping on its own.
+  bool free_running() const { return state_ == v1::RUNNING; }
+  const StepTracker<kDim>& tracker() const { return tracker_; }
+  // Particle counts by kind, steps and timing so far.
+  const RunSummary& summary() const { return run_->summary(); }
+
+  // One step of a free run.
+  void advance();
+  // Lockstep or paused: the steps a Step command asks for; `cancel` (the
+  // service shutting down) ends them early.
+  void step(const v1::Step& step, const std::atomic<bool>& cancel);
+  void pause();
+  void resume();
+  void stop(const std::string& reason);
+  void set_parameters(const v1::SetParameters& parameters);
+  void set_wall_motion(const v1::SetWallMotion& motion);
+  void snapshot(const v1::Snapshot& snapshot);
+  // Time, step and the force on each wall group.
+  v1::StepResult result() const;
+
+ private:
+  void settle_after_run_ended();
+  // Runs `action` (true while the run goes on) and settles the state.
+  template <class Action>
+  void guarded(Action&& action);
+
+  RunRequest request_;
+  std::unique_ptr<Simulation<kDim>> sim_;
+  std::unique_ptr<Run<kDim>> run_;
+  ObserverList<kDim> file_observers_;
+  StepTracker<kDim> tracker_;
+  BusObserver<kDim> bus_;
+  v1::State state_;
+  std::string reason_;
+  bool begun_ = false;
+};
+
+}  // namespace smps::service

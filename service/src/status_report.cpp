@@ -1,0 +1,49 @@
+#include "status_report.hpp"
+
+#include <cmath>
+
+namespace smps::service {
+
+void report_status(const RunSession* session, StatusBoard& board) {
+  board.update([&](v1::Status& status) {
+    if (session == nullptr) {
+      status.set_state(v1::IDLE);
+      return;
+    }
+    const auto& sim = session->simulation();
+    const auto& tracker = session->tracker();
+    const auto& last = tracker.last_step();
+    const auto& summary = session->summary();
+    status.set_state(session->state());
+    status.set_reason(session->reason());
+    status.set_run_id(session->run_id());
+    status.set_scene_name(session->setup().name);
+    status.set_lockstep(session->lockstep());
+    status.set_step(sim.step_count());
+    status.set_time(sim.time());
+    status.set_end_time(session->setup().output.end_time);
+    status.set_dt(last.dt);
+    status.set_steps_per_second(session->active() ? tracker.steps_per_second() : 0.0);
+    status.set_ppe_iterations(last.ppe_iterations);
+    status.set_ppe_residual(last.ppe_residual);
+    auto* counts = status.mutable_counts();
+    counts->set_fluid(summary.fluid);
+    counts->set_wall(summary.wall);
+    counts->set_dummy(summary.dummy);
+    auto* stability = status.mutable_stability();
+    stability->set_max_speed(last.max_speed);
+    stability->set_courant_number(last.max_speed * last.dt / sim.spacing());
+    const double min_pair = tracker.last_diagnostic("min_pair_distance");
+    const double energy = tracker.last_diagnostic("kinetic_energy");
+    if (std::isfinite(min_pair)) stability->set_min_pair_distance(min_pair);
+    if (std::isfinite(energy)) stability->set_kinetic_energy(energy);
+    stability->set_surface_particles(last.surface_particles);
+    stability->set_gradient_fallbacks(last.gradient_fallbacks);
+    if (session->record_dir())
+      status.set_record_dir(session->record_dir()->string());
+    else
+      status.clear_record_dir();
+  });
+}
+
+}  // namespace smps::service
