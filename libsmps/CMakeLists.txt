@@ -16,7 +16,7 @@ target_link_libraries(smps_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE CHOLMOD::CHOLMOD)
 target_compile_options(smps_core PRIVATE -Wall -Wextra)
 
-add_library(smps_io ${SMPS_IO_SOURCES})
+add_library(smps_io ${SMPS_IO_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/include/smps/run.hpp)
 add_library(smps::io ALIAS smps_io)
 target_link_libraries(smps_io PUBLIC smps_core)
 target_compile_options(smps_io PRIVATE -Wall -Wextra)

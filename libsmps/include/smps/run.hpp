@@ -3,8 +3,7 @@
 // every multiple of the output interval, and tells observers what happened.
 // The run never knows who listens: file writers, a progress line and the bus
 // are all observers.
-#include <atomic>
-#include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,9 +57,10 @@ class Run {
   RunSummary run_to_end();
   // Advances one step, emitting outputs that fall due. Returns false once the
   // run is over (completed, failed, or stopped). Lets a caller (the service)
-  // interleave commands between steps.
-  bool advance();
-  // Advances until simulated time reaches t (capped at end_time) or n steps.
+  // interleave commands between steps. The step is also shortened so as not
+  // to pass stop_at (lockstep "advance to time t").
+  bool advance(double stop_at = std::numeric_limits<double>::infinity());
+  // Advances until simulated time reaches t exactly (or end_time).
   bool advance_to(double t);
   void stop(const std::string& reason = "stopped");
   void finish();  // emits on_finish once; called by run_to_end and on failure

@@ -1,0 +1,46 @@
+#include "smps/free_surface.hpp"
+
+namespace smps {
+
+template <int Dim>
+std::size_t detect_free_surface(const NeighborList<Dim>& list, const PairCache<Dim>& cache,
+                                const std::vector<ParticleKind>& kind, const std::vector<double>& n,
+                                const SurfaceCriteria& c, std::vector<std::uint8_t>& flag) {
+  const std::size_t np = list.size();
+  flag.assign(np, 0);
+  const double n_limit = c.beta * c.n0;
+  const double count_limit = c.neighbor_ratio * c.n0_neighbors;
+  const double offset2 = c.centroid_offset * c.centroid_offset;
+  std::size_t surface = 0;
+#pragma omp parallel for schedule(static) reduction(+ : surface)
+  for (std::size_t i = 0; i < np; ++i) {
+    if (kind[i] == ParticleKind::Dummy) continue;
+    bool on_surface = n[i] < n_limit;
+    // The distribution tests apply to fluid only: a wall's neighbourhood is
+    // one-sided by construction.
+    if (!on_surface && c.rule == SurfaceRule::DensityAndDistribution && kind[i] == ParticleKind::Fluid) {
+      int count = 0;
+      double sw = 0.0;
+      Vec<Dim> centroid = Vec<Dim>::Zero();
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+        if (cache.dist[k] >= c.density_radius) continue;
+        ++count;
+        sw += cache.w_density[k];
+        centroid += cache.w_density[k] * cache.rij[k];
+      }
+      on_surface = count < count_limit || (sw > 0.0 && (centroid / sw).squaredNorm() > offset2);
+    }
+    flag[i] = on_surface ? 1 : 0;
+    surface += on_surface;
+  }
+  return surface;
+}
+
+template std::size_t detect_free_surface<2>(const NeighborList<2>&, const PairCache<2>&,
+                                            const std::vector<ParticleKind>&, const std::vector<double>&,
+                                            const SurfaceCriteria&, std::vector<std::uint8_t>&);
+template std::size_t detect_free_surface<3>(const NeighborList<3>&, const PairCache<3>&,
+                                            const std::vector<ParticleKind>&, const std::vector<double>&,
+                                            const SurfaceCriteria&, std::vector<std::uint8_t>&);
+
+}  // namespace smps
