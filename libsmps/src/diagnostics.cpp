@@ -16,12 +16,14 @@ Vec<Dim> to_vec(const Vec3& v) {
   return out;
 }
 
-// Extent of the fluid along axis d, optionally only below a height.
+// Extent of the fluid along axis d, optionally only below a height and
+// only over particles whose number density is at least min_density.
 template <int Dim>
-double fluid_extent(const ParticleSet<Dim>& ps, int d, double below = kInf) {
+double fluid_extent(const ParticleSet<Dim>& ps, int d, double below = kInf, double min_density = -kInf) {
   double lo = kInf, hi = -kInf;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != ParticleKind::Fluid || ps.position[i][Dim - 1] >= below) continue;
+    if (ps.number_density[i] < min_density) continue;
     lo = std::min(lo, ps.position[i][d]);
     hi = std::max(hi, ps.position[i][d]);
   }
@@ -89,16 +91,20 @@ std::vector<double> Diagnostics<Dim>::evaluate(const Simulation<Dim>& sim, const
                              static_cast<double>(last.gradient_fallbacks)};
   row.reserve(names_.size());
   const double t = sim.time();
+  const double spray = 0.5 * sim.reference_density();
   for (const auto& s : specs_) {
     switch (s.kind) {
       case DiagnosticKind::DropletWidth:
-        // Particle centres span D - l0: each particle stands for a cell l0 wide.
+        // Particle centres span D - l0: each particle stands for a cell l0
+        // wide. Detached spray (a particle with less than half the number
+        // density of a lattice site: alone in the air or alone on the wall)
+        // is not part of the drop; a one-particle sheet on the wall is.
         row.push_back(t * s.reference_speed / s.reference_length);
-        row.push_back((fluid_extent(ps, 0) + l0) / s.reference_length);
+        row.push_back((fluid_extent(ps, 0, kInf, spray) + l0) / s.reference_length);
         break;
       case DiagnosticKind::ContactWidth: {
         const double below = wall_top(ps, s.group, l0) + 1.5 * l0;
-        const double e = fluid_extent(ps, 0, below);
+        const double e = fluid_extent(ps, 0, below, spray);
         row.push_back(e > 0.0 ? (e + l0) / s.reference_length : 0.0);
         break;
       }

@@ -12,7 +12,7 @@ double quintic_normalisation(KernelType type, int dim) {
     switch (dim) {
       case 1: return 1.0 / 120.0;
       case 2: return 7.0 / (478.0 * pi);
-      case 3: return 3.0 / (359.0 * pi);
+      case 3: return 1.0 / (120.0 * pi);
     }
   } else if (type == KernelType::ModifiedQuintic) {
     // Exact integration of the modified shape: 1D 1/128, 2D 7/(488 pi)

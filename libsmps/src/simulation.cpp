@@ -55,6 +55,7 @@ struct Simulation<Dim>::Impl {
   std::vector<Vec<Dim>> lap_u, grad;
   std::vector<double> source, divergence, volume_n;
   std::vector<std::uint8_t> is_fluid;
+  std::vector<int> group_scratch;
   GradientTerms<Dim> terms;
   PpeSystem ppe;
   std::unique_ptr<PressureSolver> solver;
@@ -141,6 +142,8 @@ void Simulation<Dim>::Impl::compute_surface_and_density() {
   c.density_radius = k_density.radius();
   c.centroid_offset = num.surface_centroid_offset * l0;
   detect_free_surface(list, cache, ps.kind, ps.number_density, c, ps.free_surface);
+  release_isolated_groups(list, cache.w_laplacian, ps.kind, 2 * static_cast<std::size_t>(ref_laplacian.neighbors),
+                          ps.free_surface, group_scratch);
 }
 
 template <int Dim>

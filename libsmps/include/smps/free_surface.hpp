@@ -24,4 +24,16 @@ std::size_t detect_free_surface(const NeighborList<Dim>& list, const PairCache<D
                                 const std::vector<ParticleKind>& kind, const std::vector<double>& n,
                                 const SurfaceCriteria& criteria, std::vector<std::uint8_t>& flag);
 
+// A connected group of pressure unknowns with no free-surface neighbour has
+// no pressure level (its PPE block is singular). Small ones are spray (two or
+// three particles so close that the rational kernel makes their n* exceed
+// beta n0): flag them as free surface. Larger ones are left alone, so that a
+// sealed tank is reported rather than silently zeroed. `w` holds the
+// Laplacian kernel values (the PPE's connectivity). Returns the number of
+// particles flagged.
+template <int Dim>
+std::size_t release_isolated_groups(const NeighborList<Dim>& list, const std::vector<double>& w,
+                                    const std::vector<ParticleKind>& kind, std::size_t max_group_size,
+                                    std::vector<std::uint8_t>& flag, std::vector<int>& scratch);
+
 }  // namespace smps
