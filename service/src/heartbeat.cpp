@@ -18,14 +18,10 @@ void Heartbeat::beat() {
   status.set_timestamp_us(std::chrono::duration_cast<std::chrono::microseconds>(
                               std::chrono::system_clock::now().time_since_epoch())
                               .count());
-  status.set_frames_published(stats.frames_published - baseline_.frames_published);
-  status.set_frames_dropped(stats.frames_dropped - baseline_.frames_dropped);
+  const bool this_run = !status.run_id().empty() && stats.run_id == status.run_id();
+  status.set_frames_published(this_run ? stats.run_frames_published : 0);
+  status.set_frames_dropped(this_run ? stats.run_frames_dropped : 0);
   publisher_.send(publisher_.channels().status, status);
-}
-
-void Heartbeat::restart_frame_counters() {
-  std::lock_guard order(beat_mutex_);
-  baseline_ = publisher_.stats();
 }
 
 void Heartbeat::stop() {

@@ -24,8 +24,6 @@ class Heartbeat {
 
   // Publishes the board now (on a state change).
   void beat();
-  // Frame counters in the status count from here (a new run).
-  void restart_frame_counters();
   void stop();
 
  private:
@@ -36,7 +34,6 @@ class Heartbeat {
   std::string service_id_;
   std::chrono::milliseconds period_;
   std::atomic<std::uint64_t> sequence_{0};
-  PublisherStats baseline_;  // guarded by beat_mutex_
   std::mutex beat_mutex_;  // keeps sequence numbers in publishing order
   std::mutex mutex_;
   std::condition_variable wake_;

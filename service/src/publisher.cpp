@@ -23,16 +23,31 @@ void Publisher::send(const std::string& channel, const google::protobuf::Message
   wake_.notify_one();
 }
 
+void Publisher::count_run_locked(const std::string& run_id) {
+  if (run_id == stats_.run_id) return;
+  stats_.run_id = run_id;
+  stats_.run_frames_published = 0;
+  stats_.run_frames_dropped = 0;
+}
+
 void Publisher::offer_frame(FrameSnapshot frame, std::size_t chunk_bytes) {
   std::lock_guard lock(mutex_);
-  if (frame_) ++stats_.frames_dropped;
+  count_run_locked(frame.run_id);
+  if (frame_) {
+    ++stats_.frames_dropped;
+    if (frame_->frame.run_id == stats_.run_id) ++stats_.run_frames_dropped;
+  }
   frame_ = PendingFrame{std::move(frame), chunk_bytes};
   wake_.notify_one();
 }
 
 void Publisher::offer_snapshot(FrameSnapshot frame, std::size_t chunk_bytes) {
   std::lock_guard lock(mutex_);
-  if (snapshot_) ++stats_.frames_dropped;
+  count_run_locked(frame.run_id);
+  if (snapshot_) {
+    ++stats_.frames_dropped;
+    if (snapshot_->frame.run_id == stats_.run_id) ++stats_.run_frames_dropped;
+  }
   snapshot_ = PendingFrame{std::move(frame), chunk_bytes};
   wake_.notify_one();
 }
@@ -96,6 +111,7 @@ void Publisher::publish_frame(const PendingFrame& pending) {
   }
   std::lock_guard lock(mutex_);
   ++stats_.frames_published;
+  if (pending.frame.run_id == stats_.run_id) ++stats_.run_frames_published;
   stats_.frame_bytes += bytes;
   stats_.chunks_published += chunks.size();
   stats_.send_failures += failures;

@@ -24,6 +24,11 @@ class MessageLite;
 namespace smps::service {
 
 struct PublisherStats {
+  // The frames of the latest run (the one of the most recent frame).
+  std::string run_id;
+  std::uint64_t run_frames_published = 0;
+  std::uint64_t run_frames_dropped = 0;
+  // Since the service started.
   std::uint64_t frames_published = 0;
   std::uint64_t frames_dropped = 0;    // replaced in the mailbox before sending
   std::uint64_t frame_bytes = 0;
@@ -64,6 +69,8 @@ class Publisher {
   };
   void loop();
   void publish_frame(const PendingFrame& pending);
+  // Restarts the run counters when `run_id` is a new run.
+  void count_run_locked(const std::string& run_id);
   bool idle_locked() const;
 
   Bus& bus_;

@@ -30,11 +30,16 @@ void RunLoop::take_command(const std::string& bytes) {
 
 void RunLoop::after_change() {
   const RunSession* session = processor_.session();
-  report_status(session, board_);
   const v1::State state = session ? session->state() : v1::IDLE;
-  if (state == last_state_ && session == last_session_) return;
-  if (session != last_session_) heartbeat_.restart_frame_counters();
-  if (session != nullptr && (state == v1::FAILED || state == v1::FINISHED || state == v1::STOPPED)) {
+  const bool changed = state != last_state_ || session != last_session_;
+  const bool over = session != nullptr && (state == v1::FAILED || state == v1::FINISHED || state == v1::STOPPED);
+  // A client that sees the final state has every frame and row of the run
+  // already: the run is over, so this wait costs it nothing. (Before the
+  // board changes, so that no heartbeat shows the final state early.)
+  if (changed && over) publisher_.flush(std::chrono::seconds(2));
+  report_status(session, board_);
+  if (!changed) return;
+  if (over) {
     const auto& summary = session->summary();
     if (state == v1::FAILED)
       spdlog::error("run {} failed at step {}, t = {:g} s: {}", session->run_id(), summary.steps, summary.sim_time,
