@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""Run time against error: runs smps-run over the benchmark matrix (cases x methods x solvers x
+resolutions), side by side in one invocation, and writes results.csv, results.json, the plots and
+docs/BENCHMARKS.md.
+
+  bench/run_benchmarks.py --full            # the whole matrix, under an hour on 2 cores
+  bench/run_benchmarks.py --quick --out DIR # the reduced set that the test suite checks
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+from smpsbench import cases as cases_mod  # noqa: E402
+from smpsbench import matrix, sizing  # noqa: E402
+from smpsbench.methods import METHODS, SOLVERS  # noqa: E402
+from smpsbench.results_io import write_results  # noqa: E402
+
+REPO = os.path.dirname(HERE)
+
+
+def find_binary(explicit):
+    candidates = [explicit, os.environ.get("SMPS_RUN"),
+                  os.path.join(REPO, "build-bench", "bin", "smps-run"), os.path.join(REPO, "build", "bin", "smps-run")]
+    for c in candidates:
+        if c and os.access(c, os.X_OK):
+            return os.path.abspath(c)
+    sys.exit("smps-run not found: pass --binary or set SMPS_RUN (build it with cmake --build BUILD --target smps-run)")
+
+
+def git_commit():
+    try:
+        out = subprocess.run(["git", "-C", REPO, "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+        dirty = subprocess.run(["git", "-C", REPO, "status", "--porcelain", "--", "libsmps", "clients", "messages"],
+                               capture_output=True, text=True).stdout.strip()
+        return out.stdout.strip() + ("+local changes" if dirty else "")
+    except OSError:
+        return "unknown"
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--quick", action="store_true", help="the reduced set (coarse resolutions, no sizing runs)")
+    mode.add_argument("--full", action="store_true", help="the whole matrix (the default)")
+    p.add_argument("--cases", default=",".join(cases_mod.CASES), help="comma-separated, from: " + ", ".join(cases_mod.CASES))
+    p.add_argument("--methods", default=",".join(METHODS), help="comma-separated, from: " + ", ".join(METHODS))
+    p.add_argument("--solvers", default=",".join(SOLVERS), help="comma-separated, from: " + ", ".join(SOLVERS))
+    p.add_argument("--cholmod-methods", default="MPS,SMPS",
+                   help="methods also run with CHOLMOD ('all' for every method); the others use PCG only, "
+                        "since both solvers give the same pressure to the solver tolerance")
+    p.add_argument("--out", default=os.path.join(HERE, "results"), help="results folder (default bench/results)")
+    p.add_argument("--docs", default=None,
+                   help="where BENCHMARKS.md and img/ go (default: docs/ for --full, OUT/ for --quick)")
+    p.add_argument("--binary", default=None, help="smps-run (default: $SMPS_RUN, build-bench/, build/)")
+    p.add_argument("--threads", type=int, default=1, help="OpenMP threads per run in the matrix (default 1)")
+    p.add_argument("--timeout", type=float, default=900, help="seconds before a run is stopped")
+    p.add_argument("--scaling-max", type=int, default=1_000_000, help="largest particle count of the scaling series")
+    p.add_argument("--scaling-steps", type=int, default=3, help="steps per scaling run")
+    p.add_argument("--no-sizing", action="store_true", help="skip the MPS-Basic-sized and scaling runs")
+    p.add_argument("--report-only", action="store_true", help="rewrite plots and docs from OUT/results.json")
+    return p.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    quick = args.quick
+    out = os.path.abspath(args.out)
+    docs = os.path.abspath(args.docs) if args.docs else (out if quick else os.path.join(REPO, "docs"))
+    os.makedirs(out, exist_ok=True)
+
+    from smpsbench import plots, report  # matplotlib only where needed
+
+    if args.report_only:
+        with open(os.path.join(out, "results.json")) as f:
+            data = json.load(f)
+        images = plots.make_all(data, os.path.join(docs, "img"))
+        report.write_benchmarks_md(data, images, os.path.join(docs, "BENCHMARKS.md"))
+        return 0
+
+    case_names = [c for c in args.cases.split(",") if c]
+    method_names = [m for m in args.methods.split(",") if m]
+    solver_names = [s for s in args.solvers.split(",") if s]
+    for name, known in ((case_names, cases_mod.CASES), (method_names, METHODS), (solver_names, SOLVERS)):
+        bad = [n for n in name if n not in known]
+        if bad:
+            sys.exit(f"unknown: {', '.join(bad)} (known: {', '.join(known)})")
+    cholmod_methods = None if args.cholmod_methods == "all" else args.cholmod_methods.split(",")
+    binary = find_binary(args.binary)
+
+    started = time.monotonic()
+    items = matrix.plan(case_names, method_names, solver_names, quick, cholmod_methods)
+    print(f"{len(items)} runs with {binary}", file=sys.stderr, flush=True)
+    rows = matrix.run_matrix(binary, items, out, args.threads, args.timeout)
+
+    size_rows, scaling_rows = [], []
+    if not quick and not args.no_sizing:
+        pair = [m for m in ("MPS", "SMPS") if m in method_names]
+        size_rows = sizing.run_reference_sizes(binary, out, pair, solver_names, sorted({1, 2}), args.timeout)
+        sizes = [n for n in (1_000, 10_000, 100_000, 1_000_000) if n <= args.scaling_max]
+        scaling_rows = sizing.run_scaling(binary, out, sizes, pair, solver_names, args.threads, args.scaling_steps,
+                                          args.timeout, cholmod_max=100_000)
+
+    data = {
+        "meta": {
+            "command": " ".join(["bench/run_benchmarks.py"] + (argv if argv is not None else sys.argv[1:])),
+            "mode": "quick" if quick else "full",
+            "date": datetime.datetime.now().isoformat(timespec="seconds"),
+            "commit": git_commit(), "binary": binary, "cpu": cpu_model(), "cores": os.cpu_count(),
+            "threads": args.threads, "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY", "PASSIVE"),
+            "total_seconds": time.monotonic() - started,
+            "norms": {c: cases_mod.CASES[c].norm for c in case_names},
+        },
+        "runs": rows, "reference_sizes": size_rows, "scaling": scaling_rows,
+    }
+    write_results(data, out)
+    images = plots.make_all(data, os.path.join(docs, "img"))
+    report.write_benchmarks_md(data, images, os.path.join(docs, "BENCHMARKS.md"))
+    print(f"done in {data['meta']['total_seconds']:.0f} s: {out}/results.csv, results.json; "
+          f"{docs}/BENCHMARKS.md", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

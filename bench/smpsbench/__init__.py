@@ -1,0 +1,1 @@
+"""Benchmark and stress-test drivers for smps-run (standard library, numpy, matplotlib only)."""

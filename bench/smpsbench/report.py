@@ -1,0 +1,322 @@
+"""docs/BENCHMARKS.md from results.json: every figure and every sentence comparing methods comes from the data."""
+
+import math
+import os
+
+from . import references as ref
+from .methods import DESCRIPTIONS, METHODS
+
+CASE_TITLES = {
+    "elliptic_drop": "Elliptical drop (Monaghan 1994), exact",
+    "hydrostatic": "Hydrostatic tank, exact",
+    "dam_break": "Dam break against Koshizuka & Oka (1996) and Martin & Moyce (1952)",
+    "droplet_impact": "Droplet impact, convergence under refinement",
+    "free_fall": "Free-falling block, exact",
+}
+
+
+def _ok(x):
+    return x is not None and isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def f(x, spec=".3g", none="–"):
+    return format(x, spec) if _ok(x) else none
+
+
+def _runs(data, case=None, method=None, solver=None, spacing=None):
+    return [r for r in data["runs"] if (case is None or r["case"] == case) and (method is None or r["method"] == method)
+            and (solver is None or r["solver"] == solver) and (spacing is None or r["spacing"] == spacing)]
+
+
+def _one(data, **kw):
+    rs = _runs(data, **kw)
+    return rs[0] if rs else None
+
+
+def _cases(data):
+    order = list(CASE_TITLES)
+    present = {r["case"] for r in data["runs"]}
+    return [c for c in order if c in present] + sorted(present - set(order))
+
+
+def _spacings(data, case):
+    return sorted({r["spacing"] for r in _runs(data, case)}, reverse=True)
+
+
+def _failed_note(r):
+    if r is None:
+        return "not run"
+    if r["status"] == "completed":
+        return ""
+    t = r.get("sim_time")
+    return f"{r['status']} at t = {f(t)} s: {r.get('reason', '')}"
+
+
+def headline(data, solver="PCG"):
+    """Per case at the finest resolution where both ran: error of MPS and SMPS, and SMPS's run time over MPS's."""
+    rows = []
+    for case in _cases(data):
+        for s in sorted(_spacings(data, case)):
+            mps, smps = _one(data, case=case, method="MPS", solver=solver, spacing=s), \
+                _one(data, case=case, method="SMPS", solver=solver, spacing=s)
+            if mps is None or smps is None:
+                continue
+            if case == "droplet_impact" and not (_ok(mps.get("error")) or _ok(smps.get("error"))):
+                continue  # the finest droplet run is the reference of the others
+            rows.append((case, mps, smps))
+            break
+    return rows
+
+
+def _compare_sentence(case, mps, smps):
+    em, es = mps.get("error"), smps.get("error")
+    res = mps["resolution"]
+    if not _ok(em) and not _ok(es):
+        return f"- **{case}** ({res}): neither gives an error figure ({_failed_note(mps) or 'MPS ok'}; " \
+               f"{_failed_note(smps) or 'SMPS ok'})."
+    if not _ok(es):
+        return f"- **{case}** ({res}): MPS error {f(em)}; SMPS gives none ({_failed_note(smps)}). MPS is better here."
+    if not _ok(em):
+        return f"- **{case}** ({res}): SMPS error {f(es)}; MPS gives none ({_failed_note(mps)}). SMPS is better here."
+    if em == 0 and es == 0:
+        return f"- **{case}** ({res}): both exact to round-off."
+    ratio = es / em if em > 0 else math.inf
+    if max(em, es) < 1e-10:
+        verdict = "both exact to round-off"
+    elif ratio < 0.95:
+        verdict = f"SMPS is better: its error is {f(ratio, '.2f')} of MPS's"
+    elif ratio > 1.05:
+        verdict = f"SMPS is worse: its error is {f(ratio, '.2f')} times MPS's"
+    else:
+        verdict = f"no difference beyond 5 % (ratio {f(ratio, '.2f')})"
+    tr = smps["wall_seconds"] / mps["wall_seconds"] if _ok(smps["wall_seconds"]) and mps["wall_seconds"] else None
+    return f"- **{case}** ({res}): MPS {f(em)}, SMPS {f(es)}: {verdict}; SMPS takes {f(tr, '.2f')} x MPS's wall time."
+
+
+def _all_resolution_sentences(data, case, solver="PCG"):
+    out = []
+    for s in _spacings(data, case):
+        mps = _one(data, case=case, method="MPS", solver=solver, spacing=s)
+        smps = _one(data, case=case, method="SMPS", solver=solver, spacing=s)
+        if mps and smps and (_ok(mps.get("error")) or _ok(smps.get("error"))):
+            em, es = mps.get("error"), smps.get("error")
+            if _ok(em) and _ok(es) and em > 0:
+                out.append(f"{mps['resolution']}: {f(es / em, '.2f')}")
+            elif _ok(em):
+                out.append(f"{mps['resolution']}: SMPS gives no error ({smps['status']})")
+            elif _ok(es):
+                out.append(f"{mps['resolution']}: MPS gives no error ({mps['status']})")
+    return out
+
+
+def _run_table(data, case):
+    lines = ["| resolution | method | solver | status | error | wall s | steps | µs/particle-step | PPE share |"
+             " PPE iter. (mean/max) | peak MiB | min pair dist. (l0) | particles (fluid+wall) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for s in _spacings(data, case):
+        for m in METHODS:
+            for sv in ("PCG", "CHOLMOD"):
+                r = _one(data, case=case, method=m, solver=sv, spacing=s)
+                if r is None:
+                    continue
+                status = r["status"] if r["status"] == "completed" else \
+                    f"{r['status']} at t = {f(r.get('sim_time'))} s ({r.get('reason', '')})"
+                lines.append(
+                    f"| {r['resolution']} | {m} | {sv} | {status} | {f(r.get('error'))} | {f(r['wall_seconds'])} | "
+                    f"{r['steps']} | {f(r['us_per_particle_step'])} | {f(r['ppe_share'], '.0%')} | "
+                    f"{f(r['ppe_iterations_mean'], '.0f')}/{f(r['ppe_iterations_max'], '.0f')} | "
+                    f"{f(r['peak_rss_mib'], '.0f')} | {f(r['min_pair_distance'], '.2f')} | {r['fluid']}+{r['wall']} |")
+    return lines
+
+
+def _order_table(data):
+    lines = ["| case | " + " | ".join(METHODS) + " |", "| --- |" + " --- |" * len(METHODS)]
+    for case in _cases(data):
+        cells = []
+        for m in METHODS:
+            pts = [(r["spacing"], r["error"]) for r in _runs(data, case, m, "PCG") if _ok(r.get("error")) and r["error"] > 0]
+            if len(pts) >= 2 and max(e for _, e in pts) > 1e-10:
+                h, e = zip(*pts)
+                cells.append(f(ref.observed_order(h, e), ".2f") + f" ({len(pts)} pts)")
+            else:
+                cells.append("–")
+        lines.append(f"| {case} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _solver_table(data):
+    lines = ["| case | resolution | method | CHOLMOD wall s | PCG wall s | CHOLMOD / PCG | PCG iterations (mean) |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for case in _cases(data):
+        for s in _spacings(data, case):
+            for m in METHODS:
+                c = _one(data, case=case, method=m, solver="CHOLMOD", spacing=s)
+                p = _one(data, case=case, method=m, solver="PCG", spacing=s)
+                if c and p:
+                    ratio = c["wall_seconds"] / p["wall_seconds"] if _ok(c["wall_seconds"]) and p["wall_seconds"] else None
+                    lines.append(f"| {case} | {p['resolution']} | {m} | {f(c['wall_seconds'])} | {f(p['wall_seconds'])} |"
+                                 f" {f(ratio, '.2f')} | {f(p['ppe_iterations_mean'], '.0f')} |")
+    return lines
+
+
+def _ablation_table(data):
+    """Each half of SMPS alone, at the finest resolution of each case, as error relative to MPS."""
+    lines = ["| case | resolution | MPS error | " + " | ".join(f"{m} / MPS" for m in METHODS if m != "MPS") + " |",
+             "| --- | --- | --- |" + " --- |" * (len(METHODS) - 1)]
+    for case, mps, _ in headline(data):
+        cells = []
+        for m in METHODS:
+            if m == "MPS":
+                continue
+            r = _one(data, case=case, method=m, solver="PCG", spacing=mps["spacing"])
+            if r and _ok(r.get("error")) and _ok(mps.get("error")) and mps["error"] > 1e-12:
+                cells.append(f(r["error"] / mps["error"], ".2f"))
+            elif r and r["status"] != "completed":
+                cells.append(r["status"])
+            else:
+                cells.append("–")
+        lines.append(f"| {case} | {mps['resolution']} | {f(mps.get('error'))} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _reference_size_table(data):
+    rows = data.get("reference_sizes", [])
+    if not rows:
+        return ["(not run: `--no-sizing` or `--quick`)"]
+    lines = ["| scene | particles (all) | method | solver | threads | status | µs/particle-step (all particles) |"
+             " µs/particle-step (fluid+wall) | PPE share | PCG iter. | MPS-Basic (2 threads) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        refd = r["reference"]
+        share = f", PPE {refd['ppe_share']:.0%}" if refd.get("ppe_share") else ""
+        lines.append(f"| {r['kind']} | {r['particles_all']} | {r['method']} | {r['solver']} | {r['threads']} | "
+                     f"{r['status']} | {f(r['us_per_particle_step_all'])} | {f(r['us_per_particle_step'])} | "
+                     f"{f(r['ppe_share'], '.0%')} | {f(r['ppe_iterations_mean'], '.0f')} | "
+                     f"{refd['us']} µs at {refd['particles']} particles{share} |")
+    return lines
+
+
+def _scaling_table(data):
+    rows = data.get("scaling", [])
+    if not rows:
+        return ["(not run)"]
+    lines = ["| target | fluid + wall | method | solver | status | steps | µs/particle-step | PPE share |"
+             " PCG iter. (mean) | peak MiB |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        lines.append(f"| {r['target']:,} | {r['fluid'] + r['wall']:,} | {r['method']} | {r['solver']} | {r['status']} |"
+                     f" {r['steps']} | {f(r['us_per_particle_step'])} | {f(r['ppe_share'], '.0%')} | "
+                     f"{f(r['ppe_iterations_mean'], '.0f')} | {f(r['peak_rss_mib'], '.0f')} |")
+    return lines
+
+
+def _droplet_table(data):
+    lines = ["| resolution | method | status | contact exponent | prefactor / 2 (1 = geometric, 1.41 = Wagner) |"
+             " RMS vs 2 sqrt(t* - t*²) | D/D0 at the end | error vs finest |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for s in _spacings(data, "droplet_impact"):
+        for m in METHODS:
+            r = _one(data, case="droplet_impact", method=m, solver="PCG", spacing=s)
+            if r is None:
+                continue
+            D = r["curves"].get("D_over_D0") or [None]
+            lines.append(f"| {r['resolution']} | {m} | {r['status']} | {f(r.get('contact_exponent'), '.2f')} | "
+                         f"{f(r.get('contact_prefactor_over_2'), '.2f')} | {f(r.get('contact_rms_vs_sqrt_law'), '.2f')} | "
+                         f"{f(D[-1], '.2f')} | {f(r.get('error'))} |")
+    return lines
+
+
+def _img(images, key, docs_dir, alt):
+    p = images.get(key)
+    return [f"![{alt}]({os.path.relpath(p, docs_dir)})", ""] if p else []
+
+
+def write_benchmarks_md(data, images, path):
+    docs_dir = os.path.dirname(os.path.abspath(path))
+    meta = data["meta"]
+    L = ["# Benchmarks: run time against error", "",
+         "Generated by `bench/run_benchmarks.py`; do not edit by hand: rerun it. Every number below comes from "
+         "one invocation of the benchmark, in which all methods ran side by side on the same machine.", "",
+         f"- command: `{meta['command']}`",
+         f"- date {meta['date']}, commit {meta['commit']}, {meta['cpu']}, {meta['cores']} cores, "
+         f"{meta['threads']} OpenMP thread(s) per run in the matrix (OMP_WAIT_POLICY={meta['omp_wait_policy']}); "
+         f"whole benchmark {meta['total_seconds'] / 60:.1f} min",
+         "- wall time is smps-run's own `wall_seconds` (the time loop, without setup); µs/particle-step is "
+         "`seconds_per_particle_step` (wall time over fluid + wall particles and steps); the PPE share is "
+         "`ppe_seconds / wall_seconds`; PPE iterations are the mean and maximum of `ppe_iterations` over the "
+         "outputs (CHOLMOD reports 1); peak memory is the maximum resident set size of the process "
+         "(`/usr/bin/time -v`).",
+         "- the machine is shared: single timings carry noise of the order of 10-20 %; ratios below come from "
+         "runs made minutes apart in the same invocation.", "",
+         "Methods:", ""]
+    for m, d in DESCRIPTIONS.items():
+        L.append(f"- **{m}**: {d}")
+    L += ["", "Both PPE solvers, CHOLMOD (direct) and PCG (Jacobi-preconditioned CG, relative residual 1e-9, "
+          "warm-started), give the same pressure to the solver tolerance, so errors are compared on the PCG runs "
+          "and the CHOLMOD runs measure cost.", ""]
+
+    L += ["## Headline: finest resolution, PCG", "",
+          "| case | resolution | MPS error | SMPS error | SMPS / MPS error | MPS wall s | SMPS wall s |"
+          " SMPS / MPS wall time |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for case, mps, smps in headline(data):
+        em, es = mps.get("error"), smps.get("error")
+        er = es / em if _ok(em) and _ok(es) and em > 0 else None
+        tr = smps["wall_seconds"] / mps["wall_seconds"] if _ok(smps["wall_seconds"]) and mps["wall_seconds"] else None
+        L.append(f"| {case} | {mps['resolution']} | {f(em)}{'' if mps['status'] == 'completed' else ' (' + mps['status'] + ')'} | "
+                 f"{f(es)}{'' if smps['status'] == 'completed' else ' (' + smps['status'] + ')'} | {f(er, '.2f')} | "
+                 f"{f(mps['wall_seconds'])} | {f(smps['wall_seconds'])} | {f(tr, '.2f')} |")
+    L += ["", "For the droplet the finest resolution is the reference of the convergence error, so the row is "
+          "the next finer one.", "", "### Where SMPS beats standard MPS, and where it does not", ""]
+    for case, mps, smps in headline(data):
+        L.append(_compare_sentence(case, mps, smps))
+        per = _all_resolution_sentences(data, case)
+        if per:
+            L.append(f"  SMPS error / MPS error at each resolution: {', '.join(per)}.")
+    L += ["", "### Each half of SMPS alone (error relative to MPS at the finest resolution, PCG)", ""]
+    L += _ablation_table(data)
+    L += ["", "## Error norms", ""]
+    for case, norm in meta["norms"].items():
+        L.append(f"- **{case}**: {norm}")
+    L += ["", "## Cost-accuracy frontier", "",
+          "Error against wall time, one curve per method (solid PCG, dashed CHOLMOD), points labelled with the "
+          "resolution. A curve further down and to the left is the better buy.", ""]
+    for case in _cases(data):
+        L += _img(images, f"frontier_{case}", docs_dir, f"{case} frontier")
+    L += ["## Observed order of convergence", "", "Slope of log error against log l0 over the PCG runs "
+          "(a negative error trend with refinement gives a positive order).", ""]
+    L += _order_table(data) + [""]
+    L += _img(images, "convergence", docs_dir, "convergence")
+    for case in _cases(data):
+        L += [f"## {CASE_TITLES.get(case, case)}", ""]
+        if case == "elliptic_drop":
+            L += _img(images, "ellipse", docs_dir, "elliptical drop semi-axis")
+        if case == "dam_break":
+            L += _img(images, "dam_front", docs_dir, "dam-break front")
+        if case == "droplet_impact":
+            L += _img(images, "droplet", docs_dir, "droplet width")
+            L += ["Early contact: a cylinder of diameter D0 moving at V has, after sinking h = V t into the plane, "
+                  "a chord of half-width r = sqrt(2 R h - h²) ≈ sqrt(2 R V t) = sqrt(D0 V t), so the contact width "
+                  "is 2 r / D0 = 2 sqrt(t V / D0) = 2 sqrt(t*) (the exact chord 2 sqrt(t* - t*²) differs by under "
+                  "5 % below t* = 0.1). That is the geometric lower bound: Wagner's 2D theory, which lets the "
+                  "displaced fluid pile up, gives a half-width 2 sqrt(R V t), i.e. sqrt(2) times wider. The "
+                  f"fit uses t* in [{0.02}, {0.2}] and `contact_over_D0` (fluid within 1.5 l0 of the plate, "
+                  "extent plus l0), whose lattice offset at t = 0 is of the order of sqrt(l0 / D0).", ""]
+            L += _droplet_table(data) + [""]
+        L += _run_table(data, case) + [""]
+    L += ["## PPE solvers: CHOLMOD against PCG", ""] + _solver_table(data) + [""]
+    L += ["## Against MPS-Basic on scenes of its sizes", "",
+          "MPS-Basic (a public C++ MPS code) measured on this kind of machine with 2 threads: 2.0 µs per "
+          "particle-step on its 627-particle dam break (0.25 m x 0.5 m column, tank 1 m, l0 = 0.025 m, dt = 1 ms) "
+          "and 5.3 µs on its 1,752-particle hydrostatic tank, ~60 % of it in the pressure solve. Ours: the same "
+          "dam break (tank 0.7 m high: 616 particles with dummies) and the hydrostatic tank at l0 = 14 mm "
+          "(1,691 particles), 1 s each with dt <= 1 ms. MPS-Basic divides by all its particles, so the first "
+          "column does too.", ""]
+    L += _reference_size_table(data) + [""]
+    L += ["## Cost against size: 10^3 to 10^6 particles", "",
+          "The hydrostatic tank (0.5 m x 0.5 m of water) at l0 = 0.5 m / sqrt(N), a few steps of 1 ms each from "
+          "rest (the first solves start from p = 0, so PCG iterates more than in a long run). CHOLMOD is run up "
+          "to 10^5 particles.", ""]
+    L += _scaling_table(data) + [""]
+    L += _img(images, "scaling", docs_dir, "scaling")
+    os.makedirs(docs_dir, exist_ok=True)
+    with open(path, "w") as fh:
+        fh.write("\n".join(L).rstrip() + "\n")
