@@ -10,7 +10,9 @@ function(smps_add_test file)
   target_link_libraries(${name} PRIVATE smps_core smps_io smps_scene GTest::gtest GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE
     SMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SMPS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # One OpenMP thread per test: ctest runs tests side by side, and OpenMP
+  # barriers with more threads than free cores stall for whole time slices.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB SMPS_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)

@@ -292,17 +292,21 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
 
   // 4. Pressure gradient and correction of the fluid.
   const bool need_terms = !group_force.empty();
+  const GradientReference reference = num.gradient_reference == PressureReference::Minimum
+                                          ? GradientReference::MinimumPressure
+                                          : GradientReference::OwnPressure;
   if (num.gradient == GradientScheme::Symmetric) {
     volume_density(list, cache.w_gradient, k_gradient.self_value(), volume_n);
     SymmetricGradientOptions opt;
     opt.fallback = num.gradient_fallback;
+    opt.reference = reference;
     opt.min_det_ratio = num.fallback_det_ratio;
     opt.fallback_n0 = ref_density.n0;
     rep.gradient_fallbacks = gradient_symmetric(list, cache, cache.w_gradient, cache.w_density, ps.kind, ps.pressure,
                                                 volume_n, opt, is_fluid, grad, need_terms ? &terms : nullptr);
   } else {
     gradient_mps(list, cache, cache.w_gradient, ps.kind, ps.pressure, ref_gradient.n0,
-                 GradientReference::MinimumPressure, is_fluid, grad, need_terms ? &terms : nullptr);
+                 reference, is_fluid, grad, need_terms ? &terms : nullptr);
   }
   if (need_terms) compute_wall_forces();
 #pragma omp parallel for schedule(static)

@@ -16,6 +16,7 @@ enum class Method { Smps, Mps };
 enum class KernelType { Rational, SphQuintic, ModifiedQuintic };
 enum class GradientScheme { Mps, Symmetric };
 enum class GradientFallback { Scalar, Mps };
+enum class PressureReference { Minimum, Own };
 enum class PpeSource { NumberDensity, MixedDivergence };
 enum class SurfaceRule { DensityThreshold, DensityAndDistribution };
 enum class LinearSolverKind { Cholmod, Pcg };
@@ -44,6 +45,7 @@ struct NumericsConfig {
   GradientScheme gradient = GradientScheme::Symmetric;
   GradientFallback gradient_fallback = GradientFallback::Scalar;
   double fallback_det_ratio = 0.2;
+  PressureReference gradient_reference = PressureReference::Minimum;
   PpeSource ppe_source = PpeSource::NumberDensity;
   double ppe_relaxation = 0.2;
   double mixed_source_gamma = 0.01;

@@ -68,6 +68,8 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.gradient() == v1::GRADIENT_SYMMETRIC) c.gradient = GradientScheme::Symmetric;
   if (n.gradient_fallback() == v1::FALLBACK_SCALAR) c.gradient_fallback = GradientFallback::Scalar;
   if (n.gradient_fallback() == v1::FALLBACK_MPS) c.gradient_fallback = GradientFallback::Mps;
+  if (n.gradient_reference() == v1::REFERENCE_MINIMUM) c.gradient_reference = PressureReference::Minimum;
+  if (n.gradient_reference() == v1::REFERENCE_OWN) c.gradient_reference = PressureReference::Own;
   if (n.ppe_source() == v1::NUMBER_DENSITY) c.ppe_source = PpeSource::NumberDensity;
   if (n.ppe_source() == v1::MIXED_DIVERGENCE) c.ppe_source = PpeSource::MixedDivergence;
   if (n.surface_rule() == v1::DENSITY_THRESHOLD) c.surface_rule = SurfaceRule::DensityThreshold;

@@ -1,0 +1,61 @@
+#pragma once
+// Runs a shipped scene (with --set style overrides) in-process and keeps the
+// diagnostics table, so physics tests read the same figures as a user's
+// diagnostics.csv.
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "smps/run.hpp"
+#include "smps/scene/scene_loader.hpp"
+
+namespace smps::physics {
+
+struct SceneResult {
+  RunSummary summary;
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  ParticleSet<2> initial, final_state;
+
+  std::vector<double> column(const std::string& name) const {
+    std::size_t c = 0;
+    while (c < names.size() && names[c] != name) ++c;
+    std::vector<double> out;
+    if (c == names.size()) return out;
+    for (const auto& r : rows) out.push_back(r[c]);
+    return out;
+  }
+};
+
+// Observer hook for per-step checks.
+using StepCheck = std::function<void(const Simulation<2>&)>;
+
+inline SceneResult run_scene(const std::string& scene, std::vector<std::string> overrides,
+                             const StepCheck& check = {}) {
+  overrides.push_back("output.frame_format=NONE");
+  const SceneSetup setup = load_scene_file(std::string(SMPS_SOURCE_DIR) + "/scenes/" + scene, overrides);
+  Simulation<2> sim(setup);
+  Run<2> run(sim);
+  struct Recorder : RunObserver<2> {
+    SceneResult* result;
+    const StepCheck* check;
+    void on_output(const Simulation<2>&, const OutputEvent& e) override {
+      result->names = *e.names;
+      result->rows.push_back(*e.values);
+    }
+    void on_step(const Simulation<2>& s, const StepReport&) override {
+      if (*check) (*check)(s);
+    }
+  } recorder;
+  SceneResult result;
+  recorder.result = &result;
+  recorder.check = &check;
+  result.initial = sim.particles();
+  run.add_observer(&recorder);
+  result.summary = run.run_to_end();
+  result.final_state = sim.particles();
+  return result;
+}
+
+}  // namespace smps::physics
