@@ -12,3 +12,8 @@ target_link_libraries(smps-service PRIVATE smps_service_lib)
 target_compile_options(smps-service PRIVATE -Wall -Wextra)
 set_target_properties(smps-service PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS smps-service RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The per-frame cost of publishing, split by thread (see docs/SERVICE.md).
+add_executable(smps-service-frame-cost bench/frame_cost.cpp)
+target_link_libraries(smps-service-frame-cost PRIVATE smps_service_lib)
+set_target_properties(smps-service-frame-cost PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

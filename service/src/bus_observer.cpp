@@ -22,7 +22,8 @@ void BusObserver<Dim>::change_settings(PublishSettings settings, double time) {
 
 template <int Dim>
 void BusObserver<Dim>::publish_frame(const Simulation<Dim>& sim) {
-  FrameSnapshot frame = take_frame(sim.particles(), settings_.selection);
+  FrameSnapshot frame = publisher_.recycled_frame();
+  take_frame_into(sim.particles(), settings_.selection, frame);
   frame.run_id = run_id_;
   frame.frame = frames_++;
   frame.step = sim.step_count();

@@ -46,18 +46,27 @@ std::size_t fixed_overhead(const FrameSnapshot& frame) {
 
 }  // namespace
 
-std::vector<std::string> encode_frame(const FrameSnapshot& frame, std::size_t chunk_bytes) {
+struct FrameEncoder::Buffers {
+  v1::Frame message;
+  std::vector<std::string> chunks;
+};
+
+FrameEncoder::FrameEncoder() : buffers_(std::make_unique<Buffers>()) {}
+FrameEncoder::~FrameEncoder() = default;
+
+const std::vector<std::string>& FrameEncoder::encode(const FrameSnapshot& frame, std::size_t chunk_bytes) {
   chunk_bytes = std::clamp(chunk_bytes, kMinChunkBytes, kMaxChunkBytes);
   const std::size_t room = chunk_bytes > fixed_overhead(frame) ? chunk_bytes - fixed_overhead(frame) : 1;
   const std::size_t per_chunk = std::max<std::size_t>(1, room / bytes_per_particle(frame));
   const std::size_t chunks = std::max<std::size_t>(1, (frame.count + per_chunk - 1) / per_chunk);
 
-  std::vector<std::string> out;
-  out.reserve(chunks);
-  v1::Frame message;
+  auto& out = buffers_->chunks;
+  out.resize(chunks);
+  v1::Frame& message = buffers_->message;
   for (std::size_t c = 0; c < chunks; ++c) {
     const std::size_t first = c * per_chunk;
     const std::size_t last = std::min<std::size_t>(frame.count, first + per_chunk);
+    // Clear() keeps the arrays' capacity and the FieldData messages.
     message.Clear();
     message.set_run_id(frame.run_id);
     message.set_frame(frame.frame);
@@ -80,9 +89,14 @@ std::vector<std::string> encode_frame(const FrameSnapshot& frame, std::size_t ch
       if (!column.ints.empty())
         field->mutable_ints()->Add(column.ints.begin() + first, column.ints.begin() + last);
     }
-    out.push_back(message.SerializeAsString());
+    message.SerializeToString(&out[c]);
   }
   return out;
+}
+
+std::vector<std::string> encode_frame(const FrameSnapshot& frame, std::size_t chunk_bytes) {
+  FrameEncoder encoder;
+  return encoder.encode(frame, chunk_bytes);
 }
 
 }  // namespace smps::service

@@ -7,27 +7,43 @@
 namespace smps::service {
 namespace {
 
-template <int Dim>
-double real_value(const ParticleSet<Dim>& p, const std::string& name, std::size_t i) {
-  switch (name[0]) {
-    case 'x': return p.position[i][0];
-    case 'y': return p.position[i][1];
-    case 'z': return p.position[i][Dim - 1];
-    case 'u': return p.velocity[i][0];
-    case 'v': return p.velocity[i][1];
-    case 'w': return p.velocity[i][Dim - 1];
-    case 'p': return p.pressure[i];
-    case 'n': return p.number_density[i];
+// Each field's values as a function of the particle index, chosen once per
+// column so that the copy loop is a plain gather.
+template <int Dim, class Value>
+void gather(std::vector<Value>& out, std::size_t count, const std::vector<std::uint32_t>* chosen,
+            auto&& value_of) {
+  out.resize(count);
+  if (chosen == nullptr) {
+    for (std::size_t k = 0; k < count; ++k) out[k] = static_cast<Value>(value_of(k));
+  } else {
+    for (std::size_t k = 0; k < count; ++k) out[k] = static_cast<Value>(value_of((*chosen)[k]));
   }
+}
+
+template <int Dim, class Value>
+void copy_real(const ParticleSet<Dim>& p, const std::string& name, std::vector<Value>& out, std::size_t count,
+               const std::vector<std::uint32_t>* chosen) {
+  const auto& x = p.position;
+  const auto& u = p.velocity;
+  if (name == "x") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return x[i][0]; });
+  if (name == "y") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return x[i][1]; });
+  if (name == "z") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return x[i][Dim - 1]; });
+  if (name == "u") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return u[i][0]; });
+  if (name == "v") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return u[i][1]; });
+  if (name == "w") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return u[i][Dim - 1]; });
+  if (name == "p") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return p.pressure[i]; });
+  if (name == "n") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return p.number_density[i]; });
   throw std::logic_error("not a real frame field: " + name);
 }
 
 template <int Dim>
-std::int64_t integer_value(const ParticleSet<Dim>& p, const std::string& name, std::size_t i) {
-  if (name == "kind") return static_cast<std::int64_t>(p.kind[i]);
-  if (name == "free_surface") return p.free_surface[i];
-  if (name == "group") return p.wall_group[i];
-  if (name == "id") return p.id[i];
+void copy_integer(const ParticleSet<Dim>& p, const std::string& name, std::vector<std::int64_t>& out,
+                  std::size_t count, const std::vector<std::uint32_t>* chosen) {
+  if (name == "kind")
+    return gather<Dim>(out, count, chosen, [&](std::size_t i) { return static_cast<int>(p.kind[i]); });
+  if (name == "free_surface") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return p.free_surface[i]; });
+  if (name == "group") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return p.wall_group[i]; });
+  if (name == "id") return gather<Dim>(out, count, chosen, [&](std::size_t i) { return p.id[i]; });
   throw std::logic_error("not an integer frame field: " + name);
 }
 
@@ -35,40 +51,47 @@ std::int64_t integer_value(const ParticleSet<Dim>& p, const std::string& name, s
 
 template <int Dim>
 FrameSnapshot take_frame(const ParticleSet<Dim>& particles, const FrameSelection& selection) {
-  // The indices to publish: all, or the fluid only.
-  std::vector<std::uint32_t> chosen;
-  const std::size_t n = particles.size();
-  if (!selection.include_walls) {
-    chosen.reserve(n);
-    for (std::size_t i = 0; i < n; ++i)
-      if (particles.kind[i] == ParticleKind::Fluid) chosen.push_back(static_cast<std::uint32_t>(i));
-  }
-  const bool all = selection.include_walls;
-  const std::size_t count = all ? n : chosen.size();
-  auto index = [&](std::size_t k) { return all ? k : chosen[k]; };
-
   FrameSnapshot frame;
-  frame.count = static_cast<std::uint32_t>(count);
-  frame.group_names = particles.group_names;
-  frame.columns.reserve(selection.fields.size());
-  for (const auto& name : selection.fields) {
-    FrameColumn& column = frame.columns.emplace_back();
-    column.name = name;
-    if (frame_field_kind(name, Dim) == FieldKind::Integer) {
-      column.ints.resize(count);
-      for (std::size_t k = 0; k < count; ++k) column.ints[k] = integer_value(particles, name, index(k));
-    } else if (selection.float64) {
-      column.f64.resize(count);
-      for (std::size_t k = 0; k < count; ++k) column.f64[k] = real_value(particles, name, index(k));
-    } else {
-      column.f32.resize(count);
-      for (std::size_t k = 0; k < count; ++k)
-        column.f32[k] = static_cast<float>(real_value(particles, name, index(k)));
-    }
-  }
+  take_frame_into(particles, selection, frame);
   return frame;
 }
 
+template <int Dim>
+void take_frame_into(const ParticleSet<Dim>& particles, const FrameSelection& selection, FrameSnapshot& frame) {
+  // The indices to publish: all (no list), or the fluid only.
+  std::vector<std::uint32_t> fluid;
+  const std::vector<std::uint32_t>* chosen = nullptr;
+  const std::size_t n = particles.size();
+  if (!selection.include_walls) {
+    fluid.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+      if (particles.kind[i] == ParticleKind::Fluid) fluid.push_back(static_cast<std::uint32_t>(i));
+    chosen = &fluid;
+  }
+  const std::size_t count = chosen ? chosen->size() : n;
+
+  frame.count = static_cast<std::uint32_t>(count);
+  frame.snapshot = false;
+  frame.group_names = particles.group_names;
+  frame.columns.resize(selection.fields.size());
+  for (std::size_t c = 0; c < selection.fields.size(); ++c) {
+    const std::string& name = selection.fields[c];
+    FrameColumn& column = frame.columns[c];
+    column.name = name;
+    // Exactly one array holds the values; clear() keeps the others' memory.
+    column.f32.clear();
+    column.f64.clear();
+    column.ints.clear();
+    if (frame_field_kind(name, Dim) == FieldKind::Integer)
+      copy_integer(particles, name, column.ints, count, chosen);
+    else if (selection.float64)
+      copy_real(particles, name, column.f64, count, chosen);
+    else
+      copy_real(particles, name, column.f32, count, chosen);
+  }
+}
+
 template FrameSnapshot take_frame<2>(const ParticleSet<2>&, const FrameSelection&);
+template void take_frame_into<2>(const ParticleSet<2>&, const FrameSelection&, FrameSnapshot&);
 
 }  // namespace smps::service

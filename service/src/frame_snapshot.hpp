@@ -36,5 +36,10 @@ struct FrameSnapshot {
 
 template <int Dim>
 FrameSnapshot take_frame(const ParticleSet<Dim>& particles, const FrameSelection& selection);
+// The same into `frame`, reusing its arrays' memory: a frame that the
+// publisher has sent comes back this way, so that a steady stream of frames
+// allocates (and page-faults) nothing.
+template <int Dim>
+void take_frame_into(const ParticleSet<Dim>& particles, const FrameSelection& selection, FrameSnapshot& frame);
 
 }  // namespace smps::service

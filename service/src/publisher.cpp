@@ -2,6 +2,8 @@
 
 #include <google/protobuf/message_lite.h>
 
+#include <utility>
+
 #include "frame_encoder.hpp"
 
 namespace smps::service {
@@ -52,6 +54,11 @@ void Publisher::offer_snapshot(FrameSnapshot frame, std::size_t chunk_bytes) {
   wake_.notify_one();
 }
 
+FrameSnapshot Publisher::recycled_frame() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(spare_, FrameSnapshot{});
+}
+
 bool Publisher::idle_locked() const { return queue_.empty() && !frame_ && !snapshot_ && !busy_; }
 
 bool Publisher::flush(std::chrono::milliseconds timeout) {
@@ -96,6 +103,7 @@ void Publisher::loop() {
       lock.unlock();
       publish_frame(*pending);
       lock.lock();
+      spare_ = std::move(pending->frame);
     }
     busy_ = false;
     if (idle_locked()) drained_.notify_all();
@@ -103,7 +111,7 @@ void Publisher::loop() {
 }
 
 void Publisher::publish_frame(const PendingFrame& pending) {
-  const auto chunks = encode_frame(pending.frame, pending.chunk_bytes);
+  const auto& chunks = encoder_.encode(pending.frame, pending.chunk_bytes);
   std::uint64_t bytes = 0, failures = 0;
   for (const auto& chunk : chunks) {
     if (!bus_.publish(channels_.frame, chunk)) ++failures;

@@ -15,6 +15,7 @@
 
 #include "bus.hpp"
 #include "channels.hpp"
+#include "frame_encoder.hpp"
 #include "frame_snapshot.hpp"
 
 namespace google::protobuf {
@@ -50,6 +51,9 @@ class Publisher {
   void offer_frame(FrameSnapshot frame, std::size_t chunk_bytes);
   // A snapshot has its own slot, so that the cadence cannot displace it.
   void offer_snapshot(FrameSnapshot frame, std::size_t chunk_bytes);
+  // The arrays of a frame already sent, for the next take_frame_into (empty
+  // when there is none to give back).
+  FrameSnapshot recycled_frame();
   // Waits until everything offered so far is sent, or the timeout passes.
   bool flush(std::chrono::milliseconds timeout);
   // Sends what is queued (up to `drain`), then ends the thread.
@@ -83,6 +87,8 @@ class Publisher {
   std::deque<Outgoing> queue_;
   std::optional<PendingFrame> frame_;
   std::optional<PendingFrame> snapshot_;
+  FrameSnapshot spare_;  // the last frame sent, kept for its memory
+  FrameEncoder encoder_;  // used by the publisher thread only
   bool busy_ = false;
   bool stopping_ = false;
   PublisherStats stats_;
