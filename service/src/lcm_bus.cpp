@@ -23,8 +23,8 @@ bool LcmBus::publish(const std::string& channel, std::string_view data) {
 void LcmBus::subscribe(const std::string& channel, MessageHandler handler, int queue_capacity) {
   std::lock_guard lock(subscribe_mutex_);
   auto& subscription = subscriptions_.emplace_back(Subscription{std::move(handler)});
-  // LCM subscribes by regular expression; anchor and escape so that the name
-  // matches itself only.
+  // LCM subscribes by (anchored) regular expression; escaping makes the name
+  // match itself only.
   std::string pattern;
   for (char c : channel) {
     if (std::string_view("\\^$.|?*+()[]{}").find(c) != std::string_view::npos) pattern += '\\';

@@ -35,15 +35,6 @@ void Service::on_command(std::string_view data) {
   publisher_.send(channels_.reply, reply);
 }
 
-bool Service::handle_for(std::chrono::milliseconds duration) {
-  const auto end = std::chrono::steady_clock::now() + duration;
-  while (std::chrono::steady_clock::now() < end) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
-    if (!bus_.handle(std::clamp(left, std::chrono::milliseconds(1), std::chrono::milliseconds(100)))) return false;
-  }
-  return true;
-}
-
 bool Service::run(const std::atomic<bool>& stop_requested) {
   bool ok = true;
   while (!stop_requested && ok) ok = bus_.handle(std::chrono::milliseconds(100));

@@ -29,8 +29,6 @@ class Service {
   // shuts down: the run is stopped, its recording completed, and what is
   // queued is published. Returns false if the bus failed.
   bool run(const std::atomic<bool>& stop_requested);
-  // Handles the bus for `duration` (tests that drive the service themselves).
-  bool handle_for(std::chrono::milliseconds duration);
   void shut_down();
 
   const Channels& channels() const { return channels_; }

@@ -10,6 +10,8 @@ from smps.messages import Command, Reply
 
 
 def valid_commands():
+    """Commands of every kind; each is given a fresh request id before it is
+    corrupted (a repeated id would be answered from the cache unexecuted)."""
     commands = []
     for action in ("ping", "pause", "resume", "snapshot"):
         c = Command(request_id=1, client_id="fuzz")
@@ -30,7 +32,7 @@ def valid_commands():
     c.set_wall_motion.group = "wall"
     c.set_wall_motion.velocity.x = 1.0
     commands.append(c)
-    return [c.SerializeToString() for c in commands]
+    return commands
 
 
 def corrupt(data: bytes, rng: random.Random) -> bytes:
@@ -67,7 +69,9 @@ def test_corrupted_commands_never_stop_the_service(start_service):
     with bus:
         for batch in range(30):
             for _ in range(100):
-                bus.publish("SMPS_COMMAND", corrupt(rng.choice(originals), rng))
+                command = rng.choice(originals)
+                command.request_id = 1000 + sent
+                bus.publish("SMPS_COMMAND", corrupt(command.SerializeToString(), rng))
                 sent += 1
                 bus.handle_timeout(0)
             # Between batches the service must still answer.

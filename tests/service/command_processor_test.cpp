@@ -352,14 +352,20 @@ TEST_F(CommandProcessorTest, CorruptedCommandsNeverBreakTheProcessor) {
   // Truncations and random byte flips of valid commands; a small particle
   // limit keeps a flipped spacing from making a slow scene.
   options.max_particles = 400;
-  std::vector<std::string> valid{ping_bytes(1), start_bytes(2, falling_block(), true)};
-  v1::Command s = command(3);
-  s.mutable_step()->set_steps(2);
-  valid.push_back(s.SerializeAsString());
+  // Each gets a fresh request id first: a repeated one would be answered
+  // from the cache without being executed.
+  std::vector<v1::Command> valid(3);
+  valid[0].mutable_ping();
+  *valid[1].mutable_start()->mutable_scene() = falling_block();
+  valid[1].mutable_start()->set_lockstep(true);
+  valid[2].mutable_step()->set_steps(2);
   std::mt19937 random(12345);
   int answered = 0;
   for (int i = 0; i < 3000; ++i) {
-    std::string bytes = valid[i % valid.size()];
+    v1::Command c = valid[i % valid.size()];
+    c.set_request_id(1000 + i);
+    c.set_client_id("fuzz");
+    std::string bytes = c.SerializeAsString();
     if (i % 2 == 0) {
       bytes.resize(random() % (bytes.size() + 1));
     } else {

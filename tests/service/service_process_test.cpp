@@ -24,6 +24,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
+// A port of this test's own: distinct per test, and per process so that two
+// builds testing at once on one machine do not hear each other.
+int port_for(int test) { return 17000 + (getpid() % 400) * 4 + test; }
+
 std::string url_for(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 
 class ServiceProcess {
@@ -102,7 +106,7 @@ class BusClient {
 };
 
 TEST(ServiceProcess, AnswersSurvivesGarbageAndExitsCleanlyOnSigterm) {
-  const int port = 17671;
+  const int port = port_for(0);
   ServiceProcess service(port, {});
   ASSERT_TRUE(service.started());
   BusClient client(port);
@@ -121,7 +125,7 @@ TEST(ServiceProcess, AnswersSurvivesGarbageAndExitsCleanlyOnSigterm) {
 }
 
 TEST(ServiceProcess, SigintDuringARunCompletesItsRecording) {
-  const int port = 17672;
+  const int port = port_for(1);
   const auto root = std::filesystem::temp_directory_path() / ("smps-process-record-" + std::to_string(getpid()));
   std::filesystem::remove_all(root);
   ServiceProcess service(port, {"--record", root.string()});
