@@ -65,9 +65,10 @@ def parse_args(argv):
     p.add_argument("--cases", default=",".join(cases_mod.CASES), help="comma-separated, from: " + ", ".join(cases_mod.CASES))
     p.add_argument("--methods", default=",".join(METHODS), help="comma-separated, from: " + ", ".join(METHODS))
     p.add_argument("--solvers", default=",".join(SOLVERS), help="comma-separated, from: " + ", ".join(SOLVERS))
-    p.add_argument("--cholmod-methods", default="MPS,SMPS",
-                   help="methods also run with CHOLMOD ('all' for every method); the others use PCG only, "
-                        "since both solvers give the same pressure to the solver tolerance")
+    p.add_argument("--cholmod-methods", default=None,
+                   help="methods also run with CHOLMOD, comma-separated, or 'all' (default: all, and MPS,SMPS with "
+                        "--quick); the others use PCG only, since both solvers give the same pressure to the "
+                        "solver tolerance")
     p.add_argument("--out", default=os.path.join(HERE, "results"), help="results folder (default bench/results)")
     p.add_argument("--docs", default=None,
                    help="where BENCHMARKS.md and img/ go (default: docs/ for --full, OUT/ for --quick)")
@@ -104,10 +105,12 @@ def main(argv=None):
         bad = [n for n in name if n not in known]
         if bad:
             sys.exit(f"unknown: {', '.join(bad)} (known: {', '.join(known)})")
-    cholmod_methods = None if args.cholmod_methods == "all" else args.cholmod_methods.split(",")
+    cholmod_choice = args.cholmod_methods or ("MPS,SMPS" if quick else "all")
+    cholmod_methods = None if cholmod_choice == "all" else cholmod_choice.split(",")
     binary = find_binary(args.binary)
 
     started = time.monotonic()
+    load_before = os.getloadavg()
     items = matrix.plan(case_names, method_names, solver_names, quick, cholmod_methods)
     print(f"{len(items)} runs with {binary}", file=sys.stderr, flush=True)
     rows = matrix.run_matrix(binary, items, out, args.threads, args.timeout)
@@ -128,6 +131,8 @@ def main(argv=None):
             "commit": git_commit(), "binary": binary, "cpu": cpu_model(), "cores": os.cpu_count(),
             "threads": args.threads, "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY", "PASSIVE"),
             "total_seconds": time.monotonic() - started,
+            # Other work on the machine slows every run alike only if it stays level: the load says whether it did.
+            "load_average_before": load_before[0], "load_average_after": os.getloadavg()[0],
             "norms": {c: cases_mod.CASES[c].norm for c in case_names},
         },
         "runs": rows, "reference_sizes": size_rows, "scaling": scaling_rows,

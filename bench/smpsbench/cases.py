@@ -93,7 +93,7 @@ HYDROSTATIC = Case(
     norm="RMS over fluid particles of |p - rho g (H - y)| / (rho g H), averaged over the outputs in "
          f"[{HYDRO_END / 2:g}, {HYDRO_END:g}] s",
     resolutions=[0.05, 0.025, 0.0125],
-    quick_resolutions=[0.05],
+    quick_resolutions=[0.05, 0.025],
     label=lambda s: f"H/{0.5 / s:.0f}",
     overrides=[f"output.end_time={HYDRO_END}", "output.output_interval=0.01", "output.frame_format=NONE"],
     error=_hydro_error,
@@ -246,7 +246,7 @@ FREE_FALL = Case(
     norm=f"RMS over fluid particles of |u - g t| / (g t) at t = {FALL_END:g} s (exact: every particle moves "
          "with u = g t and p = 0)",
     resolutions=[0.02, 0.01, 0.005],
-    quick_resolutions=[0.02],
+    quick_resolutions=[0.02, 0.01],
     label=lambda s: f"h/{FALL_H / s:.0f}",
     overrides=[f"output.end_time={FALL_END}", f"output.output_interval={FALL_END}", "output.frame_format=CSV",
                "output.include_walls=false", "output.fields=u,v,p,kind"],

@@ -10,6 +10,8 @@ METHODS = {
                    "numerics.gradient_kernel.radius=3.6"],
     "SMPS-gradient": ["numerics.method=SMPS", "numerics.gradient_kernel.type=RATIONAL",
                       "numerics.gradient_kernel.radius=2.1"],
+    # SMPS with the gradients subtracting p_i instead of the neighbourhood minimum p_i_min.
+    "SMPS-own-ref": ["numerics.method=SMPS", "numerics.gradient_reference=REFERENCE_OWN"],
 }
 
 DESCRIPTIONS = {
@@ -17,6 +19,8 @@ DESCRIPTIONS = {
     "SMPS": "SMPS: modified quintic kernel (3h = 3.6 l0) and symmetric gradient",
     "MPS+kernel": "MPS gradient with the modified quintic kernel (3.6 l0): the kernel half of SMPS",
     "SMPS-gradient": "symmetric gradient with the rational kernel (2.1 l0): the gradient half of SMPS",
+    "SMPS-own-ref": "SMPS with the gradient subtracting p_i rather than the neighbourhood minimum p_i_min "
+                    "(exact for linear fields, pair forces no longer all repulsive)",
 }
 
 SOLVERS = {
@@ -24,4 +28,5 @@ SOLVERS = {
     "PCG": ["numerics.solver=PCG"],
 }
 
-COLORS = {"MPS": "tab:blue", "SMPS": "tab:red", "MPS+kernel": "tab:green", "SMPS-gradient": "tab:orange"}
+COLORS = {"MPS": "tab:blue", "SMPS": "tab:red", "MPS+kernel": "tab:green", "SMPS-gradient": "tab:orange",
+          "SMPS-own-ref": "tab:purple"}

@@ -245,8 +245,9 @@ def write_benchmarks_md(data, images, path):
          "`ppe_seconds / wall_seconds`; PPE iterations are the mean and maximum of `ppe_iterations` over the "
          "outputs (CHOLMOD reports 1); peak memory is the maximum resident set size of the process "
          "(`/usr/bin/time -v`).",
-         "- the machine is shared: single timings carry noise of the order of 10-20 %; ratios below come from "
-         "runs made minutes apart in the same invocation.", "",
+         f"- the machine is shared: 1-minute load average {f(meta.get('load_average_before'), '.1f')} at the start, "
+         f"{f(meta.get('load_average_after'), '.1f')} at the end (2 cores); single timings carry noise of 10-20 % "
+         "and more under load; ratios below come from runs made minutes apart in the same invocation.", "",
          "Methods:", ""]
     for m, d in DESCRIPTIONS.items():
         L.append(f"- **{m}**: {d}")
@@ -308,7 +309,7 @@ def write_benchmarks_md(data, images, path):
           "particle-step on its 627-particle dam break (0.25 m x 0.5 m column, tank 1 m, l0 = 0.025 m, dt = 1 ms) "
           "and 5.3 µs on its 1,752-particle hydrostatic tank, ~60 % of it in the pressure solve. Ours: the same "
           "dam break (tank 0.7 m high: 616 particles with dummies) and the hydrostatic tank at l0 = 14 mm "
-          "(1,691 particles), 1 s each with dt <= 1 ms. MPS-Basic divides by all its particles, so the first "
+          "(1,691 particles), 0.5 s each with dt <= 1 ms. MPS-Basic divides by all its particles, so the first "
           "column does too.", ""]
     L += _reference_size_table(data) + [""]
     L += ["## Cost against size: 10^3 to 10^6 particles", "",

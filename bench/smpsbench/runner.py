@@ -62,19 +62,27 @@ def _parse_time_v(text):
     return (int(rss.group(1)) if rss else -1), cpu
 
 
-def _wait(pid, deadline):
-    """os.wait4 with a deadline: (0, 0, None) if the process is still running then."""
+def _wait(pid, deadline, watch=None, out_dir=None):
+    """os.wait4 with a deadline: (0, 0, None) if the process is still running then, or once watch(out_dir)
+    returns True (checked every half second)."""
+    next_watch = time.monotonic() + 0.5
     while True:
         got, status, usage = os.wait4(pid, os.WNOHANG)
         if got:
             return got, status, usage
-        if time.monotonic() > deadline:
+        now = time.monotonic()
+        if now > deadline:
             return 0, 0, None
+        if watch is not None and now > next_watch:
+            if watch(out_dir):
+                return 0, 0, None
+            next_watch = now + 0.5
         time.sleep(0.02)
 
 
-def run_smps(binary, scene, out_dir, overrides, threads=1, timeout=900, env=None):
-    """Run smps-run once into out_dir (emptied first). overrides: list of "field=value"."""
+def run_smps(binary, scene, out_dir, overrides, threads=1, timeout=900, env=None, watch=None):
+    """Run smps-run once into out_dir (emptied first). overrides: list of "field=value".
+    watch(out_dir) -> bool, if given, is polled while it runs; True stops the run (status "stopped")."""
     if os.path.isdir(out_dir):
         shutil.rmtree(out_dir)
     os.makedirs(out_dir)
@@ -96,9 +104,9 @@ def run_smps(binary, scene, out_dir, overrides, threads=1, timeout=900, env=None
     with open(os.path.join(out_dir, "stderr.txt"), "w") as err:
         # Own session, so that a timeout stops smps-run and not only /usr/bin/time.
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err, env=run_env, start_new_session=True)
-        pid, status, usage = _wait(proc.pid, t0 + timeout)
+        pid, status, usage = _wait(proc.pid, t0 + timeout, watch, out_dir)
         if not pid:
-            timed_out = True
+            timed_out = time.monotonic() > t0 + timeout
             os.killpg(proc.pid, signal.SIGTERM)  # smps-run then writes status "stopped"
             pid, status, usage = _wait(proc.pid, time.monotonic() + 30)
             if not pid:
@@ -125,6 +133,8 @@ def run_smps(binary, scene, out_dir, overrides, threads=1, timeout=900, env=None
         stderr_tail = f.read()[-2000:]
     if timed_out:
         status_text, reason = "timeout", f"stopped after {timeout} s"
+    elif code == 130 and watch is not None:
+        status_text, reason = "stopped", "stopped at the first instability"
     elif code == 2:
         status_text, reason = "bad_input", stderr_tail.strip().splitlines()[-1] if stderr_tail.strip() else ""
     else:

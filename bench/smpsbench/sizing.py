@@ -10,20 +10,23 @@ from .runner import run_smps
 
 NAN = float("nan")
 
+# Long enough for the cost per step to settle (hundreds of steps), short enough that the runs complete.
+SIZED_END = 0.5
+
 # MPS-Basic's dam break: a 0.25 m x 0.5 m column in a tank 1 m wide, l0 = 0.025 m, dt = 1 ms;
 # the tank is 0.7 m high so that the particle count (616 with 2 wall + 2 dummy layers) is near its 627.
 MPS_BASIC_DAM = {
     "scene": os.path.join(SCENES, "dam_break.pbtxt"),
     "overrides": ["spacing=0.025", "fluid[0].box={min {x: 0 y: 0} max {x: 0.25 y: 0.5}}",
-                  "walls[0].tank={min {x: 0 y: 0} max {x: 1 y: 0.7}}", "domain={min {x: -0.2 y: -0.2} max {x: 1.2 y: 1.2}}",
-                  "numerics.max_dt=0.001", "output.end_time=1.0", "output.output_interval=0.05",
+                  "walls[0].tank={min {x: 0 y: 0} max {x: 1 y: 0.7}}", "domain={min {x: -1 y: -1} max {x: 2 y: 3}}",
+                  "numerics.max_dt=0.001", f"output.end_time={SIZED_END:g}", "output.output_interval=0.05",
                   "output.frame_format=NONE", "output.diagnostics[0].reference_length=0.25"],
     "reference": {"particles": 627, "us": 2.0, "ppe_share": None},
 }
 # MPS-Basic's hydrostatic tank has 1,752 particles; ours at l0 = 14 mm has 1,691 (0.5 m deep).
 MPS_BASIC_HYDRO = {
     "scene": os.path.join(SCENES, "hydrostatic.pbtxt"),
-    "overrides": ["spacing=0.014", "numerics.max_dt=0.001", "output.end_time=1.0", "output.output_interval=0.05",
+    "overrides": ["spacing=0.014", "numerics.max_dt=0.001", f"output.end_time={SIZED_END:g}", "output.output_interval=0.05",
                   "output.frame_format=NONE"],
     "reference": {"particles": 1752, "us": 5.3, "ppe_share": 0.60},
 }
