@@ -9,12 +9,6 @@ namespace smps {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-template <int Dim>
-Vec<Dim> to_vec(const Vec3& v) {
-  Vec<Dim> out;
-  for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
-  return out;
-}
 
 // Extent of the fluid along axis d, optionally only below a height and
 // only over particles whose number density is at least min_density.

@@ -7,12 +7,6 @@ namespace smps {
 
 namespace {
 
-template <int Dim>
-Vec<Dim> to_vec(const Vec3& v) {
-  Vec<Dim> out;
-  for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
-  return out;
-}
 
 // Calls f(point) for every lattice point (lo + (i + 1/2) s) with lo <= point < hi.
 template <int Dim, class F>

@@ -23,12 +23,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-template <int Dim>
-Vec<Dim> to_vec(const Vec3& v) {
-  Vec<Dim> out;
-  for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
-  return out;
-}
 }  // namespace
 
 template <int Dim>
