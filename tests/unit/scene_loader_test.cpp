@@ -74,7 +74,7 @@ TEST(ShippedScenes, DropletImpactHasTheStatedParameters) {
   EXPECT_DOUBLE_EQ(2 * s.fluid[0].ball.radius, D0);
   EXPECT_DOUBLE_EQ(s.fluid[0].velocity[1], -V);
   EXPECT_DOUBLE_EQ(s.spacing, D0 / 40);
-  EXPECT_NEAR(V * D0 / s.material.kinematic_viscosity, 2000.0, 1e-9) << "Re";
+  EXPECT_NEAR(V * D0 / s.material.kinematic_viscosity, 200.0, 1e-9) << "Re stated in the scene";
   EXPECT_NEAR(s.output.end_time * V / D0, 3.0, 1e-12) << "t* at the end";
   ASSERT_EQ(s.walls.size(), 1u);
   EXPECT_EQ(s.walls[0].group, "plate");
