@@ -34,8 +34,10 @@ def run_one(binary, case, method, solver, out_dir, extra, threads, timeout, stop
     watch = instability.stop_watch(case.l0, case.energy_limit) if stop_early else None
     r = run_smps(binary, case.scene, out_dir, overrides, threads=threads, timeout=timeout, watch=watch)
     s = instability.evaluate(r, case.l0, case.energy_limit, case.walls, case.energy_label)
-    iters = [v for v in r.column("ppe_iterations")[1:] if v == v]
-    s["ppe_iterations_max"] = max(iters) if iters else None
+    pc, ke = r.column("center_pressure"), r.column("kinetic_energy")
+    if pc and ke and all(v == 0 for v in pc) and max(ke) - min(ke) <= 1e-9 * max(ke):
+        # Every pressure came out negative and was clipped: nothing but inertia acts.
+        s["note"] = "ballistic: centre pressure 0 and kinetic energy constant throughout"
     if case.t_star_scale and s["failure_time"] is not None:
         s["failure_t_star"] = s["failure_time"] * case.t_star_scale
     if "pressure_rms_error" in r.diagnostics:
@@ -117,8 +119,6 @@ def main(argv=None):
                     print(f"[sweep] {case.name} {m} {label}: " + ("survived" if s["survived"] else
                           f"{s['failed_first']} at t = {s['failure_time']:.4g} s") +
                           f" (elapsed {time.monotonic() - started:.0f} s)", file=sys.stderr, flush=True)
-                    if not s["survived"]:
-                        break  # larger steps than one that fails are not tried
     data = {"meta": {"command": " ".join(["bench/stability.py"] + (argv if argv is not None else sys.argv[1:])),
                      "date": datetime.datetime.now().isoformat(timespec="seconds"), "commit": git_commit(),
                      "cpu": cpu_model(), "cores": os.cpu_count(), "threads": args.threads, "solver": args.solver,

@@ -15,6 +15,36 @@ CASE_TITLES = {
 }
 
 
+# What each reference can and cannot tell; the numbers that go with them are computed below.
+CASE_NOTES = {
+    "elliptic_drop": "The semi-axis is the diagnostic `semi_axis_y`: half the fluid's extent along y plus l0 / 2, so "
+                     "a single particle standing off the surface moves it. The product of the two measured semi-axes "
+                     "should stay R² (incompressibility); its drift at the end is listed as `area drift`.",
+    "hydrostatic": "The pressure starts at zero everywhere, so the first outputs carry the start-up; the error is "
+                   "averaged over the second half of the run.",
+    "dam_break": "The measured fronts start late: in the experiments the gate takes time to lift, which a "
+                 "computation without a gate does not see, so computed fronts run ahead of the data and the gap "
+                 "need not shrink under refinement (it is a model difference, not only a discretisation error). "
+                 "Digitisations of the Koshizuka-Oka figure also differ by up to about 8 %.",
+    "droplet_impact": "No exact D/D0(t*) exists, so the error is the distance to the same method's finest run: "
+                      "it measures convergence, not accuracy. `D_over_D0` leaves out detached spray. The scene's "
+                      "collision model is on, for every method alike.",
+    "free_fall": "Uniform translation keeps every particle's neighbourhood as it was, so the PPE source vanishes "
+                 "and surface particles are held at p = 0: every method reproduces u = g t to round-off. The case "
+                 "checks that no method makes spurious forces; it cannot rank the methods.",
+}
+
+
+# One case-specific figure per run table: (result key, column header).
+EXTRA_COLUMN = {
+    "elliptic_drop": ("area_drift_final", "area drift a b / R² - 1 at the end"),
+    "hydrostatic": ("max_error_late", "max error (same average)"),
+    "dam_break": ("error_martin_moyce", "RMS vs Martin & Moyce"),
+    "droplet_impact": ("contact_prefactor_over_2", "contact prefactor / 2"),
+    "free_fall": ("max_pressure_over_rho_g_h", "max abs(p) / (rho g h)"),
+}
+
+
 def _ok(x):
     return x is not None and isinstance(x, (int, float)) and math.isfinite(x)
 
@@ -109,10 +139,30 @@ def _all_resolution_sentences(data, case, solver="PCG"):
     return out
 
 
+def _trend_sentence(data, case):
+    """Whether each method's error falls under refinement, from the PCG runs."""
+    parts = []
+    for m in METHODS:
+        pts = sorted(((r["spacing"], r["error"]) for r in _runs(data, case, m, "PCG") if _ok(r.get("error"))),
+                     reverse=True)
+        if len(pts) < 2 or max(e for _, e in pts) < 1e-10:
+            continue
+        errs = [e for _, e in pts]
+        if all(b < a for a, b in zip(errs, errs[1:])):
+            parts.append(f"{m} falls")
+        elif all(b > a for a, b in zip(errs, errs[1:])):
+            parts.append(f"{m} grows")
+        else:
+            parts.append(f"{m} is not monotone")
+    return ("Under refinement the error of " + ", ".join(parts) + ".") if parts else ""
+
+
 def _run_table(data, case):
-    lines = ["| resolution | method | solver | status | error | wall s | steps | µs/particle-step | PPE share |"
-             " PPE iter. (mean/max) | peak MiB | min pair dist. (l0) | particles (fluid+wall) |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    key, header = EXTRA_COLUMN.get(case, (None, None))
+    lines = ["| resolution | method | solver | status | error | " + (f"{header} | " if key else "") +
+             "wall s | steps | µs/particle-step | PPE share | PPE iter. (mean/max) | peak MiB | min pair dist. (l0) |"
+             " particles (fluid+wall) |",
+             "| --- | --- | --- | --- | --- |" + (" --- |" if key else "") + " --- | --- | --- | --- | --- | --- | --- | --- |"]
     for s in _spacings(data, case):
         for m in METHODS:
             for sv in ("PCG", "CHOLMOD"):
@@ -122,7 +172,8 @@ def _run_table(data, case):
                 status = r["status"] if r["status"] == "completed" else \
                     f"{r['status']} at t = {f(r.get('sim_time'))} s ({r.get('reason', '')})"
                 lines.append(
-                    f"| {r['resolution']} | {m} | {sv} | {status} | {f(r.get('error'))} | {f(r['wall_seconds'])} | "
+                    f"| {r['resolution']} | {m} | {sv} | {status} | {f(r.get('error'))} | "
+                    + (f"{f(r.get(key))} | " if key else "") + f"{f(r['wall_seconds'])} | "
                     f"{r['steps']} | {f(r['us_per_particle_step'])} | {f(r['ppe_share'], '.0%')} | "
                     f"{f(r['ppe_iterations_mean'], '.0f')}/{f(r['ppe_iterations_max'], '.0f')} | "
                     f"{f(r['peak_rss_mib'], '.0f')} | {f(r['min_pair_distance'], '.2f')} | {r['fluid']}+{r['wall']} |")
@@ -288,6 +339,11 @@ def write_benchmarks_md(data, images, path):
     L += _img(images, "convergence", docs_dir, "convergence")
     for case in _cases(data):
         L += [f"## {CASE_TITLES.get(case, case)}", ""]
+        if case in CASE_NOTES:
+            L += [CASE_NOTES[case], ""]
+        trend = _trend_sentence(data, case)
+        if trend:
+            L += [trend, ""]
         if case == "elliptic_drop":
             L += _img(images, "ellipse", docs_dir, "elliptical drop semi-axis")
         if case == "dam_break":

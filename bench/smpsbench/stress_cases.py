@@ -58,12 +58,16 @@ DROP_D0, DROP_V = 0.01, 2.0
 DROP_L0 = DROP_D0 / 30
 
 
-def droplet(multiple, t_star_end=3.0, sweep=""):
+def droplet(multiple, t_star_end=3.0, sweep="", collision=True):
+    """collision=False switches off the scene's collision model: the paper's claim is that SMPS needs none."""
     v = DROP_V * multiple
     return StressCase(
-        name=f"droplet_{multiple:g}x", title=f"droplet impact at {v:g} m/s ({multiple:g} x), to t* = {t_star_end:g}",
+        name=f"droplet_{multiple:g}x" + ("" if collision else "_no_collision"),
+        title=f"droplet impact at {v:g} m/s ({multiple:g} x), to t* = {t_star_end:g}"
+        + ("" if collision else ", collision model off"),
         scene=os.path.join(SCENES, "droplet_impact.pbtxt"), l0=DROP_L0,
         overrides=[f"fluid[0].velocity.uniform.y={-v:g}", f"output.diagnostics[0].reference_speed={v:g}",
+                   f"numerics.collision={'true' if collision else 'false'}",
                    f"output.end_time={t_star_end * DROP_D0 / v:.6g}", f"output.output_interval={0.05 * DROP_D0 / v:.6g}"]
         + FRAMES,
         # Gravity can add at most g D0 / V^2 of KE(0) (2.5 % at 2 m/s); 20 % is beyond any physical gain.
@@ -96,7 +100,8 @@ HYDRO = StressCase(
     walls=_tank_walls(HYDRO_W, 0.6), stop_early=False, sweep="max_dt",
 )
 
-MAIN = [ROTATING, ROTATING_TENSION, droplet(1), droplet(2), droplet(4), droplet(8), COMPRESSED, HYDRO]
+MAIN = [ROTATING, ROTATING_TENSION, droplet(1), droplet(2), droplet(4), droplet(8),
+        droplet(1, collision=False), droplet(8, collision=False), COMPRESSED, HYDRO]
 
 COURANT_VALUES = [0.2, 0.4, 0.6, 0.8, 1.0]          # 0.2 is the default
 MAX_DT_VALUES = [0.001, 0.002, 0.004, 0.008, 0.016]  # s; 1 ms is the default

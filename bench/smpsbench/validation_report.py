@@ -27,7 +27,7 @@ def _main_rows(data):
 def _cell(r):
     if r is None:
         return "not run"
-    idle = "; PPE idle, p = 0 throughout" if r.get("ppe_iterations_max") == 0 else ""
+    idle = f"; {r['note']}" if r.get("note") else ""
     if r["survived"]:
         return f"survived ({r['steps']} steps{idle})"
     t = r["failure_time"]
@@ -78,13 +78,15 @@ def _sweep_table(data):
             if not rs:
                 cells.append("–")
                 continue
-            ok = [r for r in rs if r["survived"]]
-            bad = [r for r in rs if not r["survived"]]
-            best = (f"largest surviving {ok[-1]['label']}" if ok else "none survives")
-            if bad:
-                b = bad[0]
-                best += f"; {b['label']} fails at {f(b['failure_time'], '.3g')} s ({b['failed_first']})"
-            cells.append(best)
+            # The largest step below which every step survived.
+            ok = []
+            for r in rs:
+                if not r["survived"]:
+                    break
+                ok.append(r)
+            best = f"**{ok[-1]['label']}**" if ok else "**none**"
+            fails = [f"{r['label']}: {f(r['failure_time'], '.3g')} s ({r['failed_first']})" for r in rs if not r["survived"]]
+            cells.append(best + ("; fails at " + ", ".join(fails) if fails else "; all survive"))
         what = "Courant number (max_dt = 1 s)" if kind == "courant" else "max_dt, 5,000 steps each"
         L.append(f"| {case} | {what} | " + " | ".join(cells) + " |")
     return L
@@ -205,7 +207,8 @@ def write(data, docs):
     if p:
         L += [f"![hydrostatic noise]({os.path.relpath(p, docs)})", ""]
     L += ["## Larger time steps", "",
-          "Each case rerun with larger steps, in increasing order until the first failure. The Courant sweeps lift "
+          "Each case rerun with larger steps; the bold value is the largest with every smaller one surviving too, "
+          "followed by the time to failure at each value that fails. The Courant sweeps lift "
           "`max_dt` to 1 s so that the Courant limit sets the step; the tank at rest has no velocity for a Courant "
           "limit to act on, so there `max_dt` itself is swept (5,000 steps per run). The droplet sweep runs to "
           "t* = 1, the compressed block to 0.5 s.", ""]
