@@ -1,5 +1,7 @@
 #include "smps/free_surface.hpp"
 
+#include "smps/parallel.hpp"
+
 namespace smps {
 
 template <int Dim>
@@ -12,7 +14,7 @@ std::size_t detect_free_surface(const NeighborList<Dim>& list, const PairCache<D
   const double count_limit = c.neighbor_ratio * c.n0_neighbors;
   const double offset2 = c.centroid_offset * c.centroid_offset;
   std::size_t surface = 0;
-#pragma omp parallel for schedule(static) reduction(+ : surface)
+#pragma omp parallel for schedule(static) reduction(+ : surface) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     if (kind[i] == ParticleKind::Dummy) continue;
     bool on_surface = n[i] < n_limit;

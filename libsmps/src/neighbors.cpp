@@ -1,5 +1,7 @@
 #include "smps/neighbors.hpp"
 
+#include "smps/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -101,7 +103,7 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
     });
   };
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == ParticleKind::Dummy) continue;
     std::uint32_t count = 0;
@@ -110,7 +112,7 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == ParticleKind::Dummy) continue;
     std::uint32_t k = offsets_[i];
@@ -125,7 +127,7 @@ bool NeighborList<Dim>::stale(const std::vector<Vec<Dim>>& x, double skin) const
   if (built_at_.size() != x.size()) return true;
   const double limit2 = 0.25 * skin * skin;
   bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static)
+#pragma omp parallel for reduction(|| : moved) schedule(static) if(static_cast<std::size_t>(x.size()) >= kParallelMinItems)
   for (std::size_t i = 0; i < x.size(); ++i) moved = moved || (x[i] - built_at_[i]).squaredNorm() > limit2;
   return moved;
 }

@@ -1,5 +1,7 @@
 #include "smps/operators.hpp"
 
+#include "smps/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -49,7 +51,7 @@ void PairCache<Dim>::update(const NeighborList<Dim>& list, const std::vector<Vec
   if (gradient) w_gradient.resize(m);
   const auto& idx = list.indices();
   const std::size_t n = list.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       const Vec<Dim> r = x[idx[k]] - x[i];
@@ -67,7 +69,7 @@ template <int Dim>
 void number_density(const NeighborList<Dim>& list, const std::vector<double>& w, std::vector<double>& n) {
   const std::size_t np = list.size();
   n.resize(np);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     double s = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) s += w[k];
@@ -80,7 +82,7 @@ void neighbor_count(const NeighborList<Dim>& list, const std::vector<double>& di
                     std::vector<int>& count) {
   const std::size_t np = list.size();
   count.resize(np);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     int c = 0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) c += dist[k] < radius;
@@ -105,7 +107,7 @@ void gradient_mps(const NeighborList<Dim>& list, const PairCache<Dim>& cache, co
   if (terms) resize_terms(*terms, np);
   const auto& idx = list.indices();
   const double coef = Dim / n0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     if (!compute[i]) continue;
     const double pm = reference_pressure(list, w, kind, p, i, ref);
@@ -133,7 +135,7 @@ std::size_t gradient_symmetric(const NeighborList<Dim>& list, const PairCache<Di
   if (terms) resize_terms(*terms, np);
   const auto& idx = list.indices();
   std::size_t fallbacks = 0;
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     if (!compute[i]) continue;
     const double pm = reference_pressure(list, w, kind, p, i, options.reference);
@@ -189,7 +191,7 @@ void laplacian_fluid(const NeighborList<Dim>& list, const std::vector<double>& w
   const std::size_t np = list.size();
   out.resize(np);
   const auto& idx = list.indices();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     if (kind[i] != ParticleKind::Fluid) continue;
     Vec<Dim> s = Vec<Dim>::Zero();
@@ -206,7 +208,7 @@ void divergence_mps(const NeighborList<Dim>& list, const PairCache<Dim>& cache, 
   div.resize(np);
   const auto& idx = list.indices();
   const double coef = Dim / n0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     if (kind[i] == ParticleKind::Dummy) continue;
     double s = 0.0;

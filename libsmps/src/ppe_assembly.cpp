@@ -1,4 +1,6 @@
 #include <algorithm>
+
+#include "smps/parallel.hpp"
 #include <cmath>
 
 #include "smps/pressure.hpp"
@@ -7,7 +9,7 @@ namespace smps {
 
 void CsrMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   y.resize(rows);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(rows) >= kParallelMinItems)
   for (int i = 0; i < rows; ++i) {
     double s = 0.0;
     for (int k = row_ptr[i]; k < row_ptr[i + 1]; ++k) s += val[k] * x[col[k]];
@@ -57,7 +59,7 @@ void assemble_ppe(const NeighborList<Dim>& list, const std::vector<double>& w,
   A.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
   const auto& idx = list.indices();
   // Pass 1: row lengths (diagonal + unknown neighbours).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (int r = 0; r < n; ++r) {
     const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
     int len = 1;
@@ -72,7 +74,7 @@ void assemble_ppe(const NeighborList<Dim>& list, const std::vector<double>& w,
   sys.solution.resize(n);
   // Pass 2: entries, in sorted column order (list rows are sorted and the
   // unknown numbering follows particle order; the diagonal goes in place).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (int r = 0; r < n; ++r) {
     const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
     int pos = A.row_ptr[r];

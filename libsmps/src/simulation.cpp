@@ -1,5 +1,7 @@
 #include "smps/simulation.hpp"
 
+#include "smps/parallel.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -182,7 +184,7 @@ void Simulation<Dim>::Impl::collide(double dt) {
   const double e = num.collision_restitution;
   const auto& idx = list.indices();
   grad.resize(ps.size());  // reused as the velocity change
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(ps.size()) >= kParallelMinItems)
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != ParticleKind::Fluid) continue;
     Vec<Dim> du = Vec<Dim>::Zero();
@@ -234,7 +236,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
     laplacian_fluid(list, cache.w_laplacian, ps.kind, ps.velocity, laplacian_coef, lap_u);
   }
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] == ParticleKind::Fluid) {
       Vec<Dim> a = gravity;
@@ -260,7 +262,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
   source.resize(n);
   if (num.ppe_source == PpeSource::MixedDivergence)
     divergence_mps(list, cache, cache.w_density, ps.kind, ps.velocity, n0, divergence);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     const double dev = (ps.number_density[i] - n0) / n0;
     if (num.ppe_source == PpeSource::NumberDensity)
@@ -275,7 +277,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
   rep.ppe_iterations = stats.iterations;
   rep.ppe_residual = stats.residual;
   rep.ppe_unknowns = ppe.particle_of.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     const int u = ppe.unknown_of[i];
     double p = u >= 0 ? ppe.solution[u] : 0.0;
@@ -303,7 +305,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
                  reference, is_fluid, grad, need_terms ? &terms : nullptr);
   }
   if (need_terms) compute_wall_forces();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid[i]) continue;
     const Vec<Dim> du = (-dt / rho) * grad[i];
@@ -459,7 +461,7 @@ double Simulation<Dim>::min_pair_distance() const {
   const auto& list = impl_->list;
   const auto& idx = list.indices();
   double m2 = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(min : m2) schedule(static)
+#pragma omp parallel for reduction(min : m2) schedule(static) if(static_cast<std::size_t>(ps.size()) >= kParallelMinItems)
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != ParticleKind::Fluid) continue;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
