@@ -46,6 +46,11 @@ def git_commit():
         return "unknown"
 
 
+def binary_built(binary):
+    """When the smps-run that ran was built: the commit alone does not say whether it was rebuilt since."""
+    return datetime.datetime.fromtimestamp(os.path.getmtime(binary)).isoformat(timespec="seconds")
+
+
 def cpu_model():
     try:
         with open("/proc/cpuinfo") as f:
@@ -128,7 +133,8 @@ def main(argv=None):
             "command": " ".join(["bench/run_benchmarks.py"] + (argv if argv is not None else sys.argv[1:])),
             "mode": "quick" if quick else "full",
             "date": datetime.datetime.now().isoformat(timespec="seconds"),
-            "commit": git_commit(), "binary": binary, "cpu": cpu_model(), "cores": os.cpu_count(),
+            "commit": git_commit(), "binary": binary, "binary_built": binary_built(binary),
+            "cpu": cpu_model(), "cores": os.cpu_count(),
             "threads": args.threads, "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY", "PASSIVE"),
             "total_seconds": time.monotonic() - started,
             # Other work on the machine slows every run alike only if it stays level: the load says whether it did.

@@ -19,7 +19,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
-from run_benchmarks import cpu_model, find_binary, git_commit  # noqa: E402
+from run_benchmarks import binary_built, cpu_model, find_binary, git_commit  # noqa: E402
 from smpsbench import instability, stress_cases  # noqa: E402
 from smpsbench.methods import METHODS, SOLVERS  # noqa: E402
 from smpsbench.results_io import _clean  # noqa: E402
@@ -121,7 +121,8 @@ def main(argv=None):
                           f" (elapsed {time.monotonic() - started:.0f} s)", file=sys.stderr, flush=True)
     data = {"meta": {"command": " ".join(["bench/stability.py"] + (argv if argv is not None else sys.argv[1:])),
                      "date": datetime.datetime.now().isoformat(timespec="seconds"), "commit": git_commit(),
-                     "cpu": cpu_model(), "cores": os.cpu_count(), "threads": args.threads, "solver": args.solver,
+                     "binary_built": binary_built(binary), "cpu": cpu_model(), "cores": os.cpu_count(),
+                     "threads": args.threads, "solver": args.solver,
                      "pair_fraction": instability.PAIR_FRACTION, "noise_from": NOISE_FROM,
                      "total_seconds": time.monotonic() - started},
             "runs": rows}
