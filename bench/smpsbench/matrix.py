@@ -46,7 +46,8 @@ def result_row(case, method, solver, spacing, result):
     except Exception as e:  # a malformed output is a failed measurement, not a crash of the suite
         metrics = {"error": NAN, "error_note": f"{type(e).__name__}: {e}"}
     row.update(metrics)
-    row["curves"] = {c: result.column(c) for c in case.curve_columns}
+    # Six significant digits are plenty for plots and keep results.json small.
+    row["curves"] = {c: [float(f"{v:.6g}") for v in result.column(c)] for c in case.curve_columns}
     return row
 
 
