@@ -16,7 +16,7 @@ Publisher::~Publisher() { stop(std::chrono::milliseconds(500)); }
 void Publisher::send(const std::string& channel, const google::protobuf::MessageLite& message) {
   std::string bytes = message.SerializeAsString();
   std::lock_guard lock(mutex_);
-  if (stopping_ && !thread_.joinable()) return;
+  if (stopped_) return;
   if (queue_.size() >= capacity_) {
     queue_.pop_front();
     ++stats_.messages_dropped;
@@ -63,7 +63,7 @@ bool Publisher::idle_locked() const { return queue_.empty() && !frame_ && !snaps
 
 bool Publisher::flush(std::chrono::milliseconds timeout) {
   std::unique_lock lock(mutex_);
-  return drained_.wait_for(lock, timeout, [this] { return idle_locked() || !thread_.joinable(); });
+  return drained_.wait_for(lock, timeout, [this] { return idle_locked() || stopped_; });
 }
 
 void Publisher::stop(std::chrono::milliseconds drain) {
@@ -74,6 +74,8 @@ void Publisher::stop(std::chrono::milliseconds drain) {
     wake_.notify_all();
   }
   if (thread_.joinable()) thread_.join();
+  std::lock_guard lock(mutex_);
+  stopped_ = true;  // later messages have no thread to send them
 }
 
 PublisherStats Publisher::stats() const {

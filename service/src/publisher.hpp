@@ -91,6 +91,7 @@ class Publisher {
   FrameEncoder encoder_;  // used by the publisher thread only
   bool busy_ = false;
   bool stopping_ = false;
+  bool stopped_ = false;
   PublisherStats stats_;
   std::thread thread_;
 };
