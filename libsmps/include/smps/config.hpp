@@ -62,7 +62,9 @@ struct NumericsConfig {
   double viscous_number = 0.125;
   double max_dt = 1e-3;
   double min_dt = 1e-10;
-  LinearSolverKind solver = LinearSolverKind::Cholmod;
+  // PCG warm-started from the last pressure beat CHOLMOD at every size in
+  // docs/BENCHMARKS.md (2-5x), so it is the default.
+  LinearSolverKind solver = LinearSolverKind::Pcg;
   double solver_tolerance = 1e-9;
   int solver_max_iterations = 5000;
   int reorder_interval = 100;
