@@ -233,7 +233,7 @@ TEST(ToSetup, MethodPresetsResolveEveryAutoChoice) {
   EXPECT_EQ(smps_setup.numerics.density_kernel.type, smps::KernelType::Rational);
   EXPECT_DOUBLE_EQ(smps_setup.numerics.density_kernel.radius, 2.1);
   EXPECT_DOUBLE_EQ(smps_setup.numerics.laplacian_kernel.radius, 3.1);
-  EXPECT_EQ(smps_setup.numerics.solver, smps::LinearSolverKind::Cholmod);
+  EXPECT_EQ(smps_setup.numerics.solver, smps::LinearSolverKind::Pcg);
 
   smps::apply_override(scene, "numerics.method=MPS");
   const smps::SceneSetup mps = smps::to_setup(scene, "s");
