@@ -68,8 +68,12 @@ void add_wall(const WallSpec& w, double l0, ParticleSet<Dim>& ps) {
   const Vec<Dim> v = to_vec<Dim>(w.velocity);
   const int total = w.layers + w.dummy_layers;
   const Vec<Dim> bmin = to_vec<Dim>(w.box.min), bmax = to_vec<Dim>(w.box.max);
-  auto add = [&](const Vec<Dim>& p, int layer) {
-    ps.add(p, v, layer <= w.layers ? ParticleKind::Wall : ParticleKind::Dummy, group);
+  const double area = std::pow(l0, Dim - 1);
+  // face_normal: unit normals (summed at corners) of the faces this particle
+  // backs; only the first layer, which faces the fluid, carries one.
+  auto add = [&](const Vec<Dim>& p, int layer, const Vec<Dim>& face_normal) {
+    const std::size_t i = ps.add(p, v, layer <= w.layers ? ParticleKind::Wall : ParticleKind::Dummy, group);
+    if (layer == 1) ps.face[i] = area * face_normal;
   };
   if (w.shape == WallSpec::Shape::Tank) {
     // Layers outside the inner box; the top stays open unless closed.
@@ -78,9 +82,14 @@ void add_wall(const WallSpec& w, double l0, ParticleSet<Dim>& ps) {
     if (w.open_top) hi[Dim - 1] = bmax[Dim - 1];
     for_each_site<Dim>(lo, hi, l0, [&](const Vec<Dim>& p) {
       double dist = 0.0;  // Chebyshev distance outside the inner box
-      for (int d = 0; d < Dim; ++d) dist = std::max({dist, bmin[d] - p[d], p[d] - bmax[d]});
+      Vec<Dim> normal = Vec<Dim>::Zero();
+      for (int d = 0; d < Dim; ++d) {
+        dist = std::max({dist, bmin[d] - p[d], p[d] - bmax[d]});
+        if (p[d] < bmin[d]) normal[d] = 1.0;   // below the box: its face looks +d
+        if (p[d] > bmax[d]) normal[d] = -1.0;
+      }
       if (dist <= 0.0) return;
-      add(p, static_cast<int>(std::floor(dist / l0)) + 1);
+      add(p, static_cast<int>(std::floor(dist / l0)) + 1, normal);
     });
   } else {
     const int axis = static_cast<int>(w.wet_face) / 2;
@@ -95,8 +104,10 @@ void add_wall(const WallSpec& w, double l0, ParticleSet<Dim>& ps) {
       hi[axis] = bmin[axis] + total * l0;
     }
     const double face = plus ? bmax[axis] : bmin[axis];
+    Vec<Dim> normal = Vec<Dim>::Zero();
+    normal[axis] = plus ? 1.0 : -1.0;
     for_each_site<Dim>(lo, hi, l0, [&](const Vec<Dim>& p) {
-      add(p, static_cast<int>(std::floor(std::abs(p[axis] - face) / l0)) + 1);
+      add(p, static_cast<int>(std::floor(std::abs(p[axis] - face) / l0)) + 1, normal);
     });
   }
 }

@@ -14,6 +14,7 @@ void ParticleSet<Dim>::reserve(std::size_t n) {
   free_surface.reserve(n);
   wall_group.reserve(n);
   id.reserve(n);
+  face.reserve(n);
 }
 
 template <int Dim>
@@ -27,6 +28,7 @@ std::size_t ParticleSet<Dim>::add(const Vec<Dim>& x, const Vec<Dim>& u, Particle
   free_surface.push_back(0);
   wall_group.push_back(static_cast<std::int16_t>(group));
   id.push_back(static_cast<std::uint32_t>(i));
+  face.push_back(Vec<Dim>::Zero());
   return i;
 }
 
@@ -55,6 +57,7 @@ void ParticleSet<Dim>::permute(const std::vector<std::uint32_t>& order) {
   std::vector<Vec<Dim>> sv;
   apply_order(position, order, sv);
   apply_order(velocity, order, sv);
+  if (face.size() == order.size()) apply_order(face, order, sv);
   std::vector<double> sd;
   apply_order(pressure, order, sd);
   apply_order(number_density, order, sd);

@@ -52,7 +52,6 @@ struct Simulation<Dim>::Impl {
   std::vector<double> source, divergence, volume_n;
   std::vector<std::uint8_t> is_fluid;
   std::vector<int> group_scratch;
-  GradientTerms<Dim> terms;
   PpeSystem ppe;
   std::unique_ptr<PressureSolver> solver;
 
@@ -152,25 +151,15 @@ double Simulation<Dim>::Impl::max_fluid_speed() const {
 
 template <int Dim>
 void Simulation<Dim>::Impl::compute_wall_forces() {
+  // The pressure on each wetted face, integrated: F_g = -sum_k p_k face_k
+  // over the first-layer particles of group g (face_k points into the fluid).
+  // A wall particle's pressure comes from the same PPE as the fluid's, so this
+  // is the force the fluid exerts, whatever gradient form moves the fluid.
   for (auto& f : group_force) f.setZero();
-  if (group_force.empty()) return;
-  const bool mps_weights_are_gradient = setup.numerics.gradient == GradientScheme::Mps;
-  const auto& w_mps = mps_weights_are_gradient ? cache.w_gradient : cache.w_density;
-  const auto& idx = list.indices();
-  const double volume = std::pow(l0, Dim);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] != ParticleKind::Fluid) continue;
-    const bool mps = terms.mps_form[i];
-    const auto& w = mps ? w_mps : cache.w_gradient;
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      const std::uint32_t j = idx[k];
-      if (ps.kind[j] != ParticleKind::Wall || w[k] <= 0.0) continue;
-      const double dp = ps.pressure[j] - terms.p_ref[i];
-      const double weight = mps ? w[k] / (cache.dist[k] * cache.dist[k]) : w[k] / volume_n[j];
-      // Force on the wall = -(force on the fluid) = +volume * (gradient part).
-      group_force[static_cast<std::size_t>(ps.wall_group[j])] +=
-          volume * (terms.multiplier[i] * ((dp * weight) * cache.rij[k]));
-    }
+  if (ps.face.size() != ps.size()) return;
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    if (ps.kind[k] != ParticleKind::Wall || ps.wall_group[k] < 0) continue;
+    group_force[static_cast<std::size_t>(ps.wall_group[k])] -= ps.pressure[k] * ps.face[k];
   }
 }
 
@@ -287,7 +276,6 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
   rep.seconds_ppe = seconds_since(t_ppe);
 
   // 4. Pressure gradient and correction of the fluid.
-  const bool need_terms = !group_force.empty();
   const GradientReference reference = num.gradient_reference == PressureReference::Minimum
                                           ? GradientReference::MinimumPressure
                                           : GradientReference::OwnPressure;
@@ -299,12 +287,12 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
     opt.min_det_ratio = num.fallback_det_ratio;
     opt.fallback_n0 = ref_density.n0;
     rep.gradient_fallbacks = gradient_symmetric(list, cache, cache.w_gradient, cache.w_density, ps.kind, ps.pressure,
-                                                volume_n, opt, is_fluid, grad, need_terms ? &terms : nullptr);
+                                                volume_n, opt, is_fluid, grad);
   } else {
     gradient_mps(list, cache, cache.w_gradient, ps.kind, ps.pressure, ref_gradient.n0,
-                 reference, is_fluid, grad, need_terms ? &terms : nullptr);
+                 reference, is_fluid, grad);
   }
-  if (need_terms) compute_wall_forces();
+  if (!group_force.empty()) compute_wall_forces();
 #pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid[i]) continue;

@@ -44,13 +44,6 @@ def test_lockstep_waits_for_steps_and_moves_the_wall(service):
     np.testing.assert_allclose(after - before, 0.05 * 0.02, rtol=0, atol=1e-12)
 
 
-# Known defect of the library, not of the service: Simulation::wall_forces()
-# sums (p_j - p_min,i) over fluid-wall pairs, so the part of the pressure
-# common to a neighbourhood never reaches the wall; measured here it gives
-# 13-19 N/m on the piston instead of 49 N/m and about a third of the weight
-# on the tank. strict: this test fails as soon as the force is right, so the
-# marker is removed then.
-@pytest.mark.xfail(strict=True, reason="wall_forces() uses p_j - p_min instead of the pressure itself")
 def test_the_force_on_the_piston_approaches_hydrostatics(service):
     client = service.client(frames=False)
     client.start(scenes.tank_with_piston(depth=0.1), lockstep=True, publish={"frames": False})

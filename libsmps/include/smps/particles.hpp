@@ -26,6 +26,10 @@ struct ParticleSet {
   std::vector<std::uint8_t> free_surface;  // 1 on the free surface (p = 0)
   std::vector<std::int16_t> wall_group;    // index into group_names; -1 for fluid
   std::vector<std::uint32_t> id;           // stable across reordering
+  // For the first wall layer: the wetted face as (area) x (unit normal into
+  // the fluid); zero elsewhere. The force of the fluid on a wall group is
+  // -sum p_k face_k over its particles.
+  std::vector<Vec<Dim>> face;
   std::vector<std::string> group_names;
 
   std::size_t size() const { return position.size(); }
