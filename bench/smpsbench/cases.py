@@ -93,7 +93,7 @@ HYDROSTATIC = Case(
     norm="RMS over fluid particles of |p - rho g (H - y)| / (rho g H), averaged over the outputs in "
          f"[{HYDRO_END / 2:g}, {HYDRO_END:g}] s",
     resolutions=[0.05, 0.025, 0.0125],
-    quick_resolutions=[0.05, 0.025],
+    quick_resolutions=[0.05, 0.025, 0.0125],
     label=lambda s: f"H/{0.5 / s:.0f}",
     overrides=[f"output.end_time={HYDRO_END}", "output.output_interval=0.01", "output.frame_format=NONE"],
     error=_hydro_error,

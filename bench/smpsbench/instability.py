@@ -17,8 +17,8 @@ import os
 import numpy as np
 
 # At 0.1 l0 the rational kernel re/r - 1 (re = 2.1 l0) is 20: one such pair outweighs the whole
-# lattice neighbourhood (n0 is about 6.4 for re = 2.1 l0 in 2D), so the pair is in effect one particle.
-# Stable runs of the benchmark keep their closest pairs at 0.28 l0 and above.
+# lattice neighbourhood (n0 = 6.54 for re = 2.1 l0 in 2D) three times, so the pair is in effect one
+# particle. Runs that survive keep their closest pairs far above it (VALIDATION.md lists the figure).
 PAIR_FRACTION = 0.1
 
 

@@ -39,6 +39,11 @@ def _cell(r):
     return f"{f(t, '.4g')} s{extra}: {r['failed_first']} ({r['steps']} steps run{idle}{then})"
 
 
+def _closest_surviving(data):
+    d = [r["min_pair_distance"] for r in data["runs"] if r["survived"] and _ok(r.get("min_pair_distance"))]
+    return min(d) if d else None
+
+
 def _survival_key(r):
     """Larger is more robust: survived beats any failure time."""
     return math.inf if r["survived"] else (r["failure_time"] or 0.0)
@@ -177,10 +182,10 @@ def write(data, docs):
          "non-finite diagnostic.",
          f"2. **collapse**: two particles closer than {meta['pair_fraction']:g} l0 (`min_pair_distance`). At "
          "0.1 l0 the rational kernel re/r - 1 (re = 2.1 l0) is 20, while the whole lattice neighbourhood sums "
-         "to n0 ≈ 6.4: that one pair outweighs all other neighbours three times over, so the two particles "
+         "to n0 = 6.54: that one pair outweighs all other neighbours three times over, so the two particles "
          "act as one and the number-density PPE source at both is meaningless. It is also well clear of "
-         "ordinary close approach: the completed runs of the benchmark keep their closest pairs at 0.28 l0 "
-         "and above.",
+         f"ordinary close approach: the runs below that survive keep their closest pairs at "
+         f"{f(_closest_surviving(data), '.2f')} l0 and above.",
          "3. **escape**: a particle out of the scene's domain (smps-run stops: `status` `failed`), or a fluid "
          "particle through a wall: its centre more than l0 / 2 beyond the wetted face, i.e. past the first row "
          "of wall particles (checked on CSV frames at every output).",

@@ -8,14 +8,17 @@ import json
 import math
 import sys
 
-# (case, resolution, lower error, higher error): measured in the full benchmark, where standard MPS beats
-# SMPS on every case with a non-trivial error at these resolutions.
+# (case, resolution, lower error, higher error), as the full benchmark measured them. Standard MPS beats
+# SMPS on the elliptical drop, the dam break and the coarser tanks; SMPS beats it on the finest tank, and
+# there the kernel half of SMPS alone (MPS+kernel) does better still while the gradient half alone is worst.
 RANKING = [
-    ("elliptic_drop", "R/20", "MPS", "SMPS"),        # 0.0069 against 0.040
-    ("hydrostatic", "H/10", "MPS", "SMPS"),          # 0.046 against 0.074
-    ("hydrostatic", "H/20", "MPS", "SMPS"),          # 0.023 against 0.027
-    ("hydrostatic", "H/20", "MPS+kernel", "MPS"),    # 0.016 against 0.023: the kernel half alone helps MPS
-    ("dam_break", "L/12", "MPS", "SMPS"),            # 0.22 against 0.34
+    ("elliptic_drop", "R/20", "MPS", "SMPS"),           # 0.0069 against 0.040
+    ("hydrostatic", "H/10", "MPS", "SMPS"),             # 0.046 against 0.074
+    ("hydrostatic", "H/20", "MPS", "SMPS"),             # 0.023 against 0.027
+    ("hydrostatic", "H/40", "SMPS", "MPS"),             # 0.011 against 0.016
+    ("hydrostatic", "H/40", "MPS+kernel", "SMPS"),      # 0.0069 against 0.011
+    ("hydrostatic", "H/40", "MPS", "SMPS-gradient"),    # 0.016 against 0.043
+    ("dam_break", "L/12", "MPS", "SMPS"),               # 0.22 against 0.34
 ]
 
 # A freely falling block has u = g t and p = 0 exactly; the solver reproduces it up to the round-off that
