@@ -70,7 +70,8 @@ def frontier(data, case, outdir):
 
 def convergence(data, outdir):
     cases = sorted({r["case"] for r in data["runs"]})
-    cases = [c for c in cases if any(_ok(r.get("error")) and r["error"] > 0 for r in _runs(data, c, "PCG"))]
+    # Errors at round-off (the free fall) have no order to show.
+    cases = [c for c in cases if any(_ok(r.get("error")) and r["error"] > 1e-10 for r in _runs(data, c, "PCG"))]
     if not cases:
         return None
     n = len(cases)
