@@ -32,6 +32,22 @@ def with_receive_buffer(url: str, size: int = DEFAULT_RECV_BUF_SIZE) -> str:
     return url + ("&" if "?" in url else "?") + f"recv_buf_size={size}"
 
 
+
+class _Closing:
+    """Context manager and finaliser for wrappers of a C handle: close()."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # noqa: BLE001 - interpreter shutdown
+            pass
+
 class _RecvBuf(ctypes.Structure):
     _fields_ = [
         ("data", ctypes.c_void_p),
@@ -132,7 +148,7 @@ class Subscription:
             self._lcm._handler_errors.append(error)
 
 
-class Lcm:
+class Lcm(_Closing):
     """One LCM instance (lcm_t). Publishing is safe from any thread; handle()
     must be called from one thread at a time."""
 
@@ -201,17 +217,6 @@ class Lcm:
                 self._ptr = None
                 self._subscriptions.clear()
 
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def __del__(self):
-        try:
-            self.close()
-        except Exception:  # noqa: BLE001 - interpreter shutdown
-            pass
 
 
 class LogEvent(NamedTuple):
@@ -221,7 +226,7 @@ class LogEvent(NamedTuple):
     data: bytes
 
 
-class EventLog:
+class EventLog(_Closing):
     """LCM's event-log file (.lcm), as written by lcm-logger: read or write."""
 
     def __init__(self, path: str, mode: str = "r"):
@@ -269,14 +274,3 @@ class EventLog:
             library().lcm_eventlog_destroy(self._ptr)
             self._ptr = None
 
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def __del__(self):
-        try:
-            self.close()
-        except Exception:  # noqa: BLE001 - interpreter shutdown
-            pass
