@@ -125,6 +125,7 @@ bool Run<Dim>::advance(double stop_at) {
   }
   summary_.ppe_seconds += last_.seconds_ppe;
   for (auto* o : observers_) o->on_step(sim_, last_);
+  if (finished_) return false;  // an observer stopped the run
   const HealthCheck health = sim_.check_health();
   if (!health.ok) {
     fail(health.reason);
