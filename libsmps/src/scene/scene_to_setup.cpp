@@ -76,12 +76,15 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.ppe_source() == v1::NUMBER_DENSITY) c.ppe_source = PpeSource::NumberDensity;
   if (n.ppe_source() == v1::MIXED_DIVERGENCE) c.ppe_source = PpeSource::MixedDivergence;
   if (n.ppe_source() == v1::ERROR_COMPENSATING) c.ppe_source = PpeSource::ErrorCompensating;
+  if (n.ppe_source() == v1::MIXED_CORRECTED) c.ppe_source = PpeSource::MixedCorrected;
   if (n.wall_pressure() == v1::WALL_SOLVED) c.wall_pressure = WallPressure::Solved;
   if (n.wall_pressure() == v1::WALL_SOLVED_HYDROSTATIC_DUMMIES)
     c.wall_pressure = WallPressure::SolvedHydrostaticDummies;
   if (n.wall_pressure() == v1::WALL_HYDROSTATIC) c.wall_pressure = WallPressure::Hydrostatic;
+  if (n.wall_pressure() == v1::WALL_SOLVED_WET) c.wall_pressure = WallPressure::SolvedWet;
   if (n.surface_pressure() == v1::SURFACE_ZERO) c.surface_pressure = SurfacePressure::Zero;
   if (n.surface_pressure() == v1::SURFACE_EXTRAPOLATED) c.surface_pressure = SurfacePressure::Extrapolated;
+  if (n.surface_pressure() == v1::SURFACE_HYDROSTATIC) c.surface_pressure = SurfacePressure::Hydrostatic;
   if (n.shifting() == v1::SHIFTING_NONE) c.shifting = Shifting::None;
   if (n.shifting() == v1::SHIFTING_FICKIAN) c.shifting = Shifting::Fickian;
   if (n.has_shifting_coefficient()) c.shifting_coefficient = n.shifting_coefficient();
@@ -89,6 +92,7 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.surface_rule() == v1::DENSITY_THRESHOLD) c.surface_rule = SurfaceRule::DensityThreshold;
   if (n.surface_rule() == v1::DENSITY_AND_DISTRIBUTION) c.surface_rule = SurfaceRule::DensityAndDistribution;
   if (n.surface_rule() == v1::EIGENVALUE_SCAN) c.surface_rule = SurfaceRule::EigenvalueScan;
+  if (n.surface_rule() == v1::DISTRIBUTION) c.surface_rule = SurfaceRule::Distribution;
   if (n.solver() == v1::CHOLMOD) c.solver = LinearSolverKind::Cholmod;
   if (n.solver() == v1::PCG) c.solver = LinearSolverKind::Pcg;
   if (n.solver() == v1::AMG_PCG) c.solver = LinearSolverKind::AmgPcg;

@@ -50,6 +50,7 @@ const char* to_string(PpeSource s) {
     case PpeSource::NumberDensity: return "NUMBER_DENSITY";
     case PpeSource::MixedDivergence: return "MIXED_DIVERGENCE";
     case PpeSource::ErrorCompensating: return "ERROR_COMPENSATING";
+    case PpeSource::MixedCorrected: return "MIXED_CORRECTED";
   }
   return "?";
 }
@@ -59,6 +60,7 @@ const char* to_string(SurfaceRule r) {
     case SurfaceRule::DensityThreshold: return "DENSITY_THRESHOLD";
     case SurfaceRule::DensityAndDistribution: return "DENSITY_AND_DISTRIBUTION";
     case SurfaceRule::EigenvalueScan: return "EIGENVALUE_SCAN";
+    case SurfaceRule::Distribution: return "DISTRIBUTION";
   }
   return "?";
 }
@@ -77,6 +79,7 @@ const char* to_string(WallPressure w) {
     case WallPressure::Solved: return "WALL_SOLVED";
     case WallPressure::SolvedHydrostaticDummies: return "WALL_SOLVED_HYDROSTATIC_DUMMIES";
     case WallPressure::Hydrostatic: return "WALL_HYDROSTATIC";
+    case WallPressure::SolvedWet: return "WALL_SOLVED_WET";
   }
   return "?";
 }
@@ -85,6 +88,7 @@ const char* to_string(SurfacePressure s) {
   switch (s) {
     case SurfacePressure::Zero: return "SURFACE_ZERO";
     case SurfacePressure::Extrapolated: return "SURFACE_EXTRAPOLATED";
+    case SurfacePressure::Hydrostatic: return "SURFACE_HYDROSTATIC";
   }
   return "?";
 }

@@ -6,7 +6,8 @@ namespace smps {
 
 template <int Dim>
 Correction<Dim>::Correction(const NumericsConfig& num, const KernelSet& kernels)
-    : gradient_(make_pressure_gradient<Dim>(num, kernels)) {}
+    : gradient_(make_pressure_gradient<Dim>(num, kernels)),
+      minimum_over_solved_(num.wall_pressure == WallPressure::SolvedWet) {}
 
 template <int Dim>
 std::size_t Correction<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleKind>& kinds,
@@ -17,6 +18,7 @@ std::size_t Correction<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<Parti
   for (std::size_t i = 0; i < n; ++i) is_fluid_[i] = ps.kind[i] == ParticleKind::Fluid;
   GradientInput<Dim> in{disc.list(), disc.pairs(), kinds, ps.pressure, is_fluid_};
   in.dummy_gradient = extrapolation;
+  in.minimum_over_solved = minimum_over_solved_;
   const std::size_t fallbacks = gradient_->evaluate(in, grad_);
 #pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {

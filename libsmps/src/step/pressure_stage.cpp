@@ -31,7 +31,11 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
   }
   source_->evaluate(in, b_);
   const bool surface_zero = surface_->all_zero();
-  if (!surface_zero) surface_->values({list, pairs, kinds, ps.free_surface, ps.pressure}, surface_value_);
+  if (!surface_zero) {
+    SurfaceDirichletInput<Dim> surface_in{list, pairs, kinds, ps.free_surface, ps.pressure};
+    if (body_force_.squaredNorm() > 0.0) surface_in.body_force = &body_force_;
+    surface_->values(surface_in, surface_value_);
+  }
   KnownNeighbors<Dim> known{list, pairs, kinds, ps.free_surface};
   known.surface_value = surface_zero ? nullptr : &surface_value_;
   known.dummy_gradient = extrapolation;

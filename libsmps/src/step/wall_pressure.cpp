@@ -10,6 +10,15 @@ WallPressureModel<Dim>::WallPressureModel(const NumericsConfig& num, double rho,
 
 template <int Dim>
 const std::vector<ParticleKind>& WallPressureModel<Dim>::pressure_kinds(const ParticleSet<Dim>& ps) {
+  if (mode_ == WallPressure::SolvedWet) {
+    // The surface flags are the last step's: the contact line moves by a
+    // fraction of l0 per step.
+    kinds_ = ps.kind;
+    for (std::size_t i = 0; i < kinds_.size(); ++i)
+      if (kinds_[i] == ParticleKind::Wall && i < ps.free_surface.size() && ps.free_surface[i])
+        kinds_[i] = ParticleKind::Dummy;
+    return kinds_;
+  }
   if (mode_ != WallPressure::Hydrostatic) return ps.kind;
   kinds_ = ps.kind;
   for (auto& k : kinds_)

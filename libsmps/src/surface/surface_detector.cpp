@@ -2,6 +2,7 @@
 
 #include "smps/surface/density_and_distribution.hpp"
 #include "smps/surface/density_threshold.hpp"
+#include "smps/surface/distribution_surface.hpp"
 #include "smps/surface/eigenvalue_scan.hpp"
 
 namespace smps {
@@ -19,6 +20,7 @@ std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig
   c.n0_neighbors = kernels.ref_density.neighbors;
   c.density_radius = kernels.density.radius();
   c.centroid_offset = num.surface_centroid_offset * l0;
+  if (num.surface_rule == SurfaceRule::Distribution) return std::make_unique<DistributionSurface<Dim>>(density, c);
   return std::make_unique<DensityAndDistributionSurface<Dim>>(density, c);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "smps/common/parallel.hpp"
+#include "smps/surface/hydrostatic_surface_pressure.hpp"
 
 namespace smps {
 
@@ -66,6 +67,7 @@ template <int Dim>
 std::unique_ptr<SurfaceDirichlet<Dim>> make_surface_dirichlet(const NumericsConfig& num, double l0) {
   if (num.surface_pressure == SurfacePressure::Extrapolated)
     return std::make_unique<ExtrapolatedSurfacePressure<Dim>>(l0);
+  if (num.surface_pressure == SurfacePressure::Hydrostatic) return std::make_unique<HydrostaticSurfacePressure<Dim>>(l0);
   return std::make_unique<ZeroSurfacePressure<Dim>>();
 }
 

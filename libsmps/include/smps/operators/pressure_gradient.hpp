@@ -26,6 +26,9 @@ struct GradientInput {
   // gives a dummy j seen from i the pressure p_i + G . r_ij
   // (numerics.dummy_pressure = DUMMY_HYDROSTATIC).
   const Vec<Dim>* dummy_gradient = nullptr;
+  // p_min over i and its solved neighbours only, leaving out the
+  // extrapolated ones (numerics.wall_pressure = WALL_SOLVED_WET).
+  bool minimum_over_solved = false;
 };
 
 // The pressure particle j carries as seen from i, or false when j carries
@@ -52,6 +55,7 @@ double reference_pressure(const GradientInput<Dim>& in, const std::vector<double
   const auto& idx = in.list.indices();
   for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
     double pj;
+    if (in.minimum_over_solved && in.kind[idx[k]] == ParticleKind::Dummy) continue;
     if (w[k] > 0.0 && neighbor_pressure(in, i, idx[k], k, pj)) pm = std::min(pm, pj);
   }
   return pm;

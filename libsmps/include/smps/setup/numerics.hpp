@@ -13,21 +13,24 @@ enum class GradientFallback { Scalar, Mps };
 // neighbours: every pair force repulsive, the paper) or p_i (exact for
 // linear fields).
 enum class PressureReference { Minimum, Own };
-enum class PpeSource { NumberDensity, MixedDivergence, ErrorCompensating };
+enum class PpeSource { NumberDensity, MixedDivergence, ErrorCompensating, MixedCorrected };
 // What pressure wall and dummy particles carry: walls solved in the PPE and
 // dummies left out (the standard MPS wall, dp/dn = 0 behind the wall
 // layers); walls solved and dummies extrapolated hydrostatically
 // (p_i + rho g . r_ij from the particle i that sees them); or both
 // extrapolated, so that only the fluid is solved for (a Neumann wall).
-enum class WallPressure { Solved, SolvedHydrostaticDummies, Hydrostatic };
+// WALL_SOLVED_WET: walls solved while wet, and a wall the surface detector
+// flags (dry, above the waterline or at the contact line) extrapolated like
+// the dummies.
+enum class WallPressure { Solved, SolvedHydrostaticDummies, Hydrostatic, SolvedWet };
 // The Dirichlet value of a free-surface particle: 0 at its centre (MPS), or
 // 0 on the interface half a spacing outside it.
-enum class SurfacePressure { Zero, Extrapolated };
+enum class SurfacePressure { Zero, Extrapolated, Hydrostatic };
 // Particle shifting after the correction: none, or Fickian shifting (Lind et
 // al. 2012) with the normal component removed at the free surface (Khayyer,
 // Gotoh and Shimizu 2017).
 enum class Shifting { None, Fickian };
-enum class SurfaceRule { DensityThreshold, DensityAndDistribution, EigenvalueScan };
+enum class SurfaceRule { DensityThreshold, DensityAndDistribution, EigenvalueScan, Distribution };
 enum class LinearSolverKind { Cholmod, Pcg, AmgPcg };
 
 const char* to_string(Method);

@@ -24,6 +24,7 @@ class Correction {
 
  private:
   std::unique_ptr<PressureGradient<Dim>> gradient_;
+  bool minimum_over_solved_ = false;
   std::vector<Vec<Dim>> grad_;         // work arrays, reused
   std::vector<std::uint8_t> is_fluid_;
 };

@@ -25,6 +25,10 @@ class PressureStage {
   PressureStage() = default;
   PressureStage(const NumericsConfig& numerics, const KernelSet& kernels, double l0);
 
+  // rho g, for the Dirichlet values that depend on gravity
+  // (SURFACE_HYDROSTATIC); zero = no gravity.
+  void set_body_force(const Vec<Dim>& rho_g) { body_force_ = rho_g; }
+
   // Whether apply() needs the start-of-step state.
   bool needs_start_state() const { return source_->needs_start_state(); }
 
@@ -39,6 +43,7 @@ class PressureStage {
   std::unique_ptr<PpeSourceTerm<Dim>> source_;
   std::unique_ptr<PressureSolver> solver_;
   std::unique_ptr<SurfaceDirichlet<Dim>> surface_;
+  Vec<Dim> body_force_ = Vec<Dim>::Zero();  // rho g (Pa/m)
   double compressibility_ = 0.0;  // 1/Pa
   bool clip_negative_ = true;
   std::vector<double> b_, surface_value_;  // work arrays, reused

@@ -12,6 +12,8 @@
 //                         (least squares over the neighbours) and n_s the
 //                         outward normal (against the neighbours' weighted
 //                         centroid). Hydrostatics: p_s = rho g l0 / 2.
+//   SURFACE_HYDROSTATIC   the same offset from gravity alone
+//                         (hydrostatic_surface_pressure.hpp).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -28,6 +30,7 @@ struct SurfaceDirichletInput {
   const std::vector<ParticleKind>& kind;
   const std::vector<std::uint8_t>& surface;
   const std::vector<double>& last_pressure;  // the previous step's field
+  const Vec<Dim>* body_force = nullptr;      // rho g (Pa/m); null: no gravity
 };
 
 template <int Dim>

@@ -1,0 +1,39 @@
+#pragma once
+// Free-surface detection by the neighbour distribution alone: a fluid
+// particle is on the surface when the density-weighted centroid of its
+// neighbours within the density radius lies more than an offset from it
+// (|sum_j w_ij r_ij| / sum_j w_ij > surface_centroid_offset l0: a one-sided
+// neighbourhood), or when it has none. This is the centroid test of
+// DENSITY_AND_DISTRIBUTION (density_and_distribution.hpp) without its two
+// tests that change under a pure strain: neither the number density nor the
+// neighbour count enters. A neighbourhood strained by a linear flow (rows
+// closer than l0 in one direction, farther in the other) changes n* by
+// several per cent and moves neighbours in and out of the density radius,
+// but keeps its centroid on the particle, so no interior particle is set to
+// p = 0 (with the count test at 0.85 N0, Monaghan's elliptical drop has
+// interior particles flagged from t = 1 ms and a centre pressure ten times
+// the exact one); a compressed top row stays one-sided, so it is still
+// flagged. Walls are judged by density (n* < beta n0), as in
+// DENSITY_AND_DISTRIBUTION: their neighbourhood is one-sided by construction.
+#include "smps/surface/density_and_distribution.hpp"
+
+namespace smps {
+
+template <int Dim>
+class DistributionSurface final : public SurfaceDetector<Dim> {
+ public:
+  DistributionSurface(DensityThresholdSurface<Dim> wall_density, DistributionCriteria criteria)
+      : wall_density_(wall_density), c_(criteria) {}
+
+  std::size_t detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) override;
+  const char* name() const override { return "DISTRIBUTION"; }
+
+ private:
+  DensityThresholdSurface<Dim> wall_density_;
+  DistributionCriteria c_;
+};
+
+extern template class DistributionSurface<2>;
+extern template class DistributionSurface<3>;
+
+}  // namespace smps

@@ -1,0 +1,29 @@
+#include "smps/pressure/corrected_mixed_source.hpp"
+
+#include <algorithm>
+
+#include "smps/common/parallel.hpp"
+#include "smps/operators/corrected_divergence.hpp"
+
+namespace smps {
+
+template <int Dim>
+void CorrectedMixedSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector<double>& source) {
+  divergence_corrected(in.list, in.pairs, in.pairs.w_laplacian, in.kind, in.velocity, laplacian_n0_, min_det_ratio_,
+                       divergence_);
+  const std::size_t n = in.number_density.size();
+  source.resize(n);
+  const double rho = in.density, dt = in.dt;
+  const auto& nk = *in.start_density;
+#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
+  for (std::size_t i = 0; i < n; ++i) {
+    double dev = (nk[i] - n0_) / n0_;
+    if (compression_only_) dev = std::max(0.0, dev);
+    source[i] = -rho / dt * divergence_[i] + gamma_ * rho / (dt * dt) * dev;
+  }
+}
+
+template class CorrectedMixedSource<2>;
+template class CorrectedMixedSource<3>;
+
+}  // namespace smps

@@ -1,0 +1,33 @@
+#include "smps/surface/hydrostatic_surface_pressure.hpp"
+
+#include <algorithm>
+
+#include "smps/common/parallel.hpp"
+
+namespace smps {
+
+template <int Dim>
+void HydrostaticSurfacePressure<Dim>::values(const SurfaceDirichletInput<Dim>& in, std::vector<double>& value) {
+  const std::size_t n = in.kind.size();
+  value.assign(n, 0.0);
+  if (!in.body_force) return;  // no gravity: p = 0 on the surface
+  const Vec<Dim>& rho_g = *in.body_force;
+  const auto& idx = in.list.indices();
+  const auto& w = in.pairs.w_density;
+#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) continue;
+    Vec<Dim> centroid = Vec<Dim>::Zero();
+    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k)
+      if (w[k] > 0.0 && in.kind[idx[k]] != ParticleKind::Dummy) centroid += w[k] * in.pairs.rij[k];
+    const double c = centroid.norm();
+    if (!(c > 0.0)) continue;  // alone: the interface is all around
+    const Vec<Dim> outward = -centroid / c;
+    value[i] = offset_ * std::max(0.0, -rho_g.dot(outward));
+  }
+}
+
+template class HydrostaticSurfacePressure<2>;
+template class HydrostaticSurfacePressure<3>;
+
+}  // namespace smps
