@@ -27,6 +27,8 @@ add_library(smps_io ${SMPS_IO_SOURCES})
 add_library(smps::io ALIAS smps_io)
 target_link_libraries(smps_io PUBLIC smps_core)
 target_compile_options(smps_io PRIVATE -Wall -Wextra)
+# Checkpoints record the version that wrote them and refuse any other.
+set_source_files_properties(src/io/checkpoint.cpp PROPERTIES COMPILE_DEFINITIONS SMPS_VERSION="${PROJECT_VERSION}")
 
 add_library(smps_scene ${SMPS_SCENE_SOURCES})
 add_library(smps::scene ALIAS smps_scene)

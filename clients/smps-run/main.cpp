@@ -1,14 +1,22 @@
 // smps-run SCENE [--out DIR] [--set FIELD=VALUE ...] [--threads N] [--quiet]
+//          [--checkpoint-every N] [--checkpoint-seconds S] [--no-checkpoints]
+//          [--stop-at-step N]
+// smps-run --resume DIR [SCENE [--set ...]] [--threads N] ...
 //
 // Exit codes: 0 the run completed; 1 the run failed (run.json says why);
-// 2 bad arguments or a bad scene (the message names file, line and field);
-// 130 interrupted (SIGINT/SIGTERM; run.json has status "stopped").
+// 2 bad arguments, a bad scene (the message names file, line and field) or
+// a checkpoint that cannot be resumed (it says why); 130 stopped (SIGINT,
+// SIGTERM or --stop-at-step; run.json has status "stopped" and the folder a
+// checkpoint to resume from).
 #include <omp.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <google/protobuf/text_format.h>
+
 #include <charconv>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "smps/io/checkpoint.hpp"
 #include "smps/io/output_folder.hpp"
 #include "smps/io/progress_printer.hpp"
 #include "smps/io/run_json.hpp"
@@ -35,6 +44,8 @@ constexpr int kExitInterrupted = 130;
 
 constexpr const char* kUsage =
     "usage: smps-run SCENE [--out DIR] [--set FIELD=VALUE ...] [--threads N] [--quiet]\n"
+    "                [--checkpoint-every N] [--checkpoint-seconds S] [--no-checkpoints] [--stop-at-step N]\n"
+    "       smps-run --resume DIR [SCENE [--set FIELD=VALUE ...]] [--threads N] [...]\n"
     "\n"
     "Runs the scene (protobuf text, smps.v1.Scene) to output.end_time.\n"
     "  --out DIR          output folder (default: out/<scene name>)\n"
@@ -42,8 +53,16 @@ constexpr const char* kUsage =
     "                     --set numerics.method=MPS --set output.end_time=0.5\n"
     "  --threads N        OpenMP threads (0 = default)\n"
     "  --quiet            no progress line, warnings and errors only\n"
-    "Writes DIR/run.json, DIR/diagnostics.csv and frames (DIR/frames.pvd or DIR/frames/*.csv).\n"
-    "Exit: 0 completed, 1 run failed, 2 bad arguments or scene, 130 interrupted.\n";
+    "  --checkpoint-every N    write DIR/checkpoint.smps every N steps (0 = not by steps)\n"
+    "  --checkpoint-seconds S  and every S seconds of wall time (default 600; 0 = not by time)\n"
+    "  --no-checkpoints   none at all, not even on a stop\n"
+    "  --stop-at-step N   stop after step N with a checkpoint, as on SIGTERM\n"
+    "  --resume DIR       continue the run whose checkpoint is DIR/checkpoint.smps, in DIR,\n"
+    "                     bit for bit as if it had not stopped; with SCENE (and --set), the\n"
+    "                     scene must be the one the checkpoint was written for\n"
+    "Writes DIR/run.json, DIR/diagnostics.csv and frames (DIR/frames.pvd or DIR/frames/*.csv);\n"
+    "a checkpoint on SIGINT/SIGTERM and at the intervals asked, removed once the run completes.\n"
+    "Exit: 0 completed, 1 run failed, 2 bad arguments, scene or checkpoint, 130 stopped.\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -56,7 +75,20 @@ struct Arguments {
   std::optional<int> threads;
   bool quiet = false;
   bool help = false;
+  std::optional<std::filesystem::path> resume;
+  long checkpoint_every = 0;          // steps; 0 = not by steps
+  double checkpoint_seconds = 600.0;  // wall time; 0 = not by time
+  bool checkpoints = true;
+  long stop_at_step = 0;  // 0 = run to the end
 };
+
+long parse_count(const std::string& option, const std::string& text) {
+  long n = -1;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (ec != std::errc() || end != text.data() + text.size() || n < 0)
+    throw UsageError(option + ": expected a non-negative integer, got \"" + text + "\"");
+  return n;
+}
 
 // Accepts "--opt value" and "--opt=value".
 Arguments parse_arguments(int argc, char** argv) {
@@ -90,6 +122,22 @@ Arguments parse_arguments(int argc, char** argv) {
       if (ec != std::errc() || end != text.data() + text.size() || n < 0)
         throw UsageError("--threads: expected a non-negative integer, got \"" + text + "\"");
       a.threads = n;
+    } else if (arg == "--resume") {
+      a.resume = value();
+    } else if (arg == "--checkpoint-every") {
+      a.checkpoint_every = parse_count(arg, value());
+    } else if (arg == "--checkpoint-seconds") {
+      const std::string text = value();
+      double s = -1.0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s);
+      if (ec != std::errc() || end != text.data() + text.size() || !(s >= 0.0))
+        throw UsageError("--checkpoint-seconds: expected a non-negative number of seconds, got \"" + text + "\"");
+      a.checkpoint_seconds = s;
+    } else if (arg == "--no-checkpoints") {
+      a.checkpoints = false;
+    } else if (arg == "--stop-at-step") {
+      a.stop_at_step = parse_count(arg, value());
+      if (a.stop_at_step == 0) throw UsageError("--stop-at-step: expected a step number of at least 1");
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError("unknown option " + arg);
     } else if (a.scene.empty()) {
@@ -98,7 +146,14 @@ Arguments parse_arguments(int argc, char** argv) {
       throw UsageError("more than one scene given: " + a.scene + " and " + arg);
     }
   }
-  if (!a.help && a.scene.empty()) throw UsageError("no scene file given");
+  if (!a.help && a.scene.empty() && !a.resume) throw UsageError("no scene file given");
+  if (a.resume && a.out && std::filesystem::path(*a.out).lexically_normal() != a.resume->lexically_normal())
+    throw UsageError("--out " + a.out->string() + " with --resume " + a.resume->string() +
+                     ": a resumed run continues in the folder of its checkpoint");
+  if (a.resume && a.scene.empty() && !a.overrides.empty())
+    throw UsageError("--set with --resume needs the SCENE it applies to (the checkpoint's own scene is used as run)");
+  if (a.stop_at_step > 0 && !a.checkpoints)
+    throw UsageError("--stop-at-step with --no-checkpoints would stop without a way to continue");
   return a;
 }
 
@@ -138,43 +193,141 @@ void record_failure(const std::filesystem::path& out, const smps::SceneSetup& se
   }
 }
 
-int run_scene(const Arguments& args) {
-  smps::SceneSetup setup;
+// The scene as run, as protobuf text: what a checkpoint records and a
+// resume compares. A scene without a name gets the one it ran under (its
+// file's stem), so that the resumed run keeps it.
+std::string scene_text(smps::v1::Scene scene, const smps::SceneSetup& setup) {
+  if (!scene.has_name()) scene.set_name(setup.name);
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(scene, &text);
+  return text;
+}
+
+std::string hex(std::uint64_t v) {
+  char text[24];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+using Clock = std::chrono::steady_clock;
+
+// When the next checkpoint falls due: at multiples of N steps (so that a
+// resumed run checkpoints at the same steps) and every S seconds of wall
+// time.
+class CheckpointSchedule {
+ public:
+  explicit CheckpointSchedule(const Arguments& a)
+      : every_(a.checkpoints ? a.checkpoint_every : 0), seconds_(a.checkpoints ? a.checkpoint_seconds : 0.0) {}
+  bool due(long step) const {
+    return (every_ > 0 && step % every_ == 0) ||
+           (seconds_ > 0.0 && std::chrono::duration<double>(Clock::now() - last_).count() >= seconds_);
+  }
+  void written() { last_ = Clock::now(); }
+
+ private:
+  long every_;
+  double seconds_;
+  Clock::time_point last_ = Clock::now();
+};
+
+// Writes DIR/checkpoint.smps; a failure is logged and the run goes on (the
+// previous checkpoint, if any, stays whole).
+void save_checkpoint(const std::filesystem::path& out, const smps::Simulation<2>& sim, const smps::Run<2>& run,
+                     const smps::ObserverList<2>& observers, const std::string& text) {
+  const auto t0 = Clock::now();
+  const std::filesystem::path file = out / smps::kCheckpointFileName;
   try {
-    setup = smps::load_scene_file(args.scene, args.overrides);
+    const std::uint64_t bytes = smps::write_checkpoint(file, smps::make_checkpoint(sim, run, &observers, text));
+    spdlog::info("checkpoint at step {}, t = {} s: {} ({:.2f} MB in {:.0f} ms)", sim.step_count(), sim.time(),
+                 file.string(), static_cast<double>(bytes) / 1e6,
+                 1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+  }
+}
+
+int run_scene(const Arguments& args) {
+  smps::LoadedScene scene;
+  std::optional<smps::Checkpoint<2>> checkpoint;
+  std::string source = args.scene;
+  if (args.resume) {
+    const std::filesystem::path file = *args.resume / smps::kCheckpointFileName;
+    try {
+      checkpoint = smps::read_checkpoint<2>(file);
+    } catch (const smps::CheckpointError& e) {
+      spdlog::error("cannot resume: {}", e.what());
+      return kExitBadInput;
+    }
+    if (args.stop_at_step > 0 && args.stop_at_step <= checkpoint->simulation.steps) {
+      spdlog::error("--stop-at-step {}: {} is at step {} already", args.stop_at_step, file.string(),
+                    checkpoint->simulation.steps);
+      return kExitBadInput;
+    }
+    if (args.scene.empty()) source = file.string();
+  }
+  try {
+    if (args.scene.empty()) {
+      scene.message = smps::parse_scene_text(checkpoint->scene_text, source);
+      scene.setup = smps::to_setup(scene.message, source);
+    } else {
+      scene = smps::load_scene(args.scene, args.overrides);
+    }
   } catch (const smps::SceneError& e) {
     log_lines(spdlog::level::err, e.what());
     return kExitBadInput;
   }
+  smps::SceneSetup& setup = scene.setup;
+  const std::string text = scene_text(scene.message, setup);
+  if (checkpoint && !args.scene.empty() && smps::scene_hash(text) != smps::scene_hash(checkpoint->scene_text)) {
+    spdlog::error("cannot resume: {}/{} was written for another scene (hash {}) than {}{} (hash {}); leave out the "
+                  "scene to resume with the checkpoint's own",
+                  args.resume->string(), smps::kCheckpointFileName, hex(smps::scene_hash(checkpoint->scene_text)),
+                  args.scene, args.overrides.empty() ? "" : " with its --set", hex(smps::scene_hash(text)));
+    return kExitBadInput;
+  }
   if (args.threads) setup.numerics.threads = *args.threads;
   if (setup.numerics.threads > 0) omp_set_num_threads(setup.numerics.threads);
-  const std::filesystem::path out = args.out ? *args.out : std::filesystem::path("out") / setup.name;
+  const std::filesystem::path out =
+      args.resume ? *args.resume : args.out ? *args.out : std::filesystem::path("out") / setup.name;
 
-  spdlog::info("scene {} ({}), method {}, l0 = {} m, end time {} s", setup.name, args.scene,
+  spdlog::info("scene {} ({}), method {}, l0 = {} m, end time {} s", setup.name, source,
                smps::to_string(setup.numerics.method), setup.spacing, setup.output.end_time);
+  if (checkpoint && checkpoint->threads != omp_get_max_threads())
+    spdlog::warn("the checkpoint was written with {} OpenMP threads, this run has {}: it continues to round-off, "
+                 "not bit for bit (--threads {} would)",
+                 checkpoint->threads, omp_get_max_threads(), checkpoint->threads);
 
   std::optional<smps::Simulation<2>> sim;
   try {
-    sim.emplace(setup);
+    if (checkpoint)
+      sim.emplace(setup, std::move(checkpoint->simulation));
+    else
+      sim.emplace(setup);
   } catch (const std::invalid_argument& e) {
     // The setup passed validation but describes something the solver cannot build.
-    spdlog::error("{}: {}", args.scene, e.what());
-    record_failure(out, setup, e.what());
+    spdlog::error("{}: {}", source, e.what());
+    if (!checkpoint) record_failure(out, setup, e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    spdlog::error("{}: cannot start the run: {}", args.scene, e.what());
-    record_failure(out, setup, e.what());
+    spdlog::error("{}: cannot start the run: {}", source, e.what());
+    if (!checkpoint) record_failure(out, setup, e.what());
     return kExitFailed;
   }
   const auto& ps = sim->particles();
   spdlog::info("{} fluid, {} wall, {} dummy particles; output in {}", ps.count(smps::ParticleKind::Fluid),
                ps.count(smps::ParticleKind::Wall), ps.count(smps::ParticleKind::Dummy), out.string());
+  if (checkpoint)
+    spdlog::info("resuming at step {}, t = {} s, after {} outputs", sim->step_count(), sim->time(),
+                 checkpoint->run.summary.frames);
 
   smps::ObserverList<2> observers;
   try {
-    observers = smps::make_file_observers<2>(setup, out);
+    if (checkpoint)
+      observers = smps::continue_file_observers<2>(setup, out, {checkpoint->run.summary.frames, checkpoint->timings});
+    else
+      observers = smps::make_file_observers<2>(setup, out);
   } catch (const std::exception& e) {
-    spdlog::error("cannot prepare the output folder {}: {}", out.string(), e.what());
+    spdlog::error("cannot {} the output folder {}: {}", checkpoint ? "continue" : "prepare", out.string(), e.what());
     return kExitBadInput;
   }
   observers.push_back(std::make_unique<RemovalLogger>());
@@ -185,19 +338,39 @@ int run_scene(const Arguments& args) {
     observers.push_back(std::make_unique<smps::ProgressPrinter<2>>(progress));
   }
 
-  smps::Run<2> run(*sim);
-  for (auto& o : observers) run.add_observer(o.get());
+  std::optional<smps::Run<2>> run;
+  if (checkpoint)
+    run.emplace(*sim, checkpoint->run);
+  else
+    run.emplace(*sim);
+  for (auto& o : observers) run->add_observer(o.get());
+  checkpoint.reset();
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
+  CheckpointSchedule schedule(args);
+  const auto save = [&] {
+    save_checkpoint(out, *sim, *run, observers, text);
+    schedule.written();
+  };
   try {
-    while (!g_interrupted && run.advance()) {
+    bool stop_here = false;
+    while (!g_interrupted && run->advance()) {
+      if (args.stop_at_step > 0 && sim->step_count() >= args.stop_at_step) {
+        stop_here = true;
+        break;
+      }
+      if (schedule.due(sim->step_count())) save();
     }
-    if (g_interrupted) run.stop("interrupted by a signal");
+    if (g_interrupted || stop_here) {
+      if (args.checkpoints) save();
+      run->stop(g_interrupted ? "interrupted by a signal"
+                              : "stopped after step " + std::to_string(sim->step_count()) + " (--stop-at-step)");
+    }
   } catch (const std::exception& e) {
     // An observer failed (a full disk, say); the numerics did not.
     spdlog::error("run aborted: {}", e.what());
-    smps::RunSummary summary = run.summary();
+    smps::RunSummary summary = run->summary();
     summary.status = smps::RunStatus::Failed;
     summary.reason = e.what();
     summary.steps = sim->step_count();
@@ -210,17 +383,22 @@ int run_scene(const Arguments& args) {
     return kExitFailed;
   }
 
-  const smps::RunSummary& s = run.summary();
+  const smps::RunSummary& s = run->summary();
   switch (s.status) {
-    case smps::RunStatus::Completed:
+    case smps::RunStatus::Completed: {
+      // Nothing is left to resume.
+      std::error_code ignored;
+      std::filesystem::remove(out / smps::kCheckpointFileName, ignored);
       spdlog::info("completed: {} steps to t = {} s in {:.2f} s ({:.3g} s per particle-step, PPE {:.0f}%)", s.steps,
                    s.sim_time, s.wall_seconds, s.seconds_per_particle_step(),
                    s.wall_seconds > 0 ? 100.0 * s.ppe_seconds / s.wall_seconds : 0.0);
       if (s.removed > 0)
         spdlog::info("{} of {} fluid particles left the domain and were removed", s.removed, s.fluid);
       return kExitCompleted;
+    }
     case smps::RunStatus::Stopped:
-      spdlog::warn("stopped at step {}, t = {} s: {}", s.steps, s.sim_time, s.reason);
+      spdlog::warn("stopped at step {}, t = {} s: {}{}", s.steps, s.sim_time, s.reason,
+                   args.checkpoints ? "; continue with smps-run --resume " + out.string() : std::string());
       return kExitInterrupted;
     case smps::RunStatus::Failed:
     case smps::RunStatus::Running:

@@ -1,5 +1,6 @@
 #include "command_processor.hpp"
 
+#include <omp.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -47,6 +48,15 @@ void cap(std::string* text, std::size_t limit) {
   text->resize(end);
   *text += " ... (" + std::to_string(dropped) + " more bytes)";
 }
+
+// What a restore reports of its checkpoint, kept past the move into the run.
+struct RestoredFrom {
+  long step;
+  double time;
+  std::size_t bytes;
+  std::uint64_t hash;
+  int threads;
+};
 
 }  // namespace
 
@@ -252,10 +262,31 @@ bool CommandProcessor::execute(const v1::Command& command, v1::Reply& reply) {
       case v1::Command::kSnapshot:
         named_session(command, "snapshot").snapshot(command.snapshot());
         break;
+      case v1::Command::kSaveCheckpoint: {
+        RunSession& session = named_session(command, "save_checkpoint");
+        const v1::SaveCheckpoint& save = command.save_checkpoint();
+        std::filesystem::path dir;
+        if (save.has_dir() && !save.dir().empty())
+          dir = record_roots_.prepare(save.dir(), "save_checkpoint.dir");
+        else if (session.record_dir())
+          dir = *session.record_dir();
+        else
+          throw CommandError{v1::INVALID_ARGUMENT, "save_checkpoint.dir",
+                             "run " + session.run_id() + " records nowhere; name a folder below --record-root in dir"};
+        *reply.mutable_checkpoint() = session.save_checkpoint(dir);
+        *reply.mutable_result() = session.result();
+        spdlog::info("run {}: checkpoint at step {} into {} ({} bytes in {:.0f} ms)", session.run_id(),
+                     reply.checkpoint().step(), reply.checkpoint().path(), reply.checkpoint().bytes(),
+                     1e3 * reply.checkpoint().write_seconds());
+        break;
+      }
+      case v1::Command::kRestoreCheckpoint:
+        restore(command.restore_checkpoint(), reply);
+        break;
       case v1::Command::ACTION_NOT_SET:
         throw CommandError{v1::UNKNOWN_ACTION, "action",
                            "the command has no action this service knows (ping, start, pause, resume, stop, set, "
-                           "step, cancel, set_wall_motion, snapshot)"};
+                           "step, cancel, set_wall_motion, snapshot, save_checkpoint, restore_checkpoint)"};
     }
   } catch (const CommandError& error) {
     deferred = false;
@@ -314,17 +345,75 @@ void CommandProcessor::start(const v1::Start& start, v1::Reply& reply) {
     throw CommandError{v1::TOO_MANY_PARTICLES, "spacing",
                        "the scene would make about " + size_text(estimate) + " particles, over the service's " +
                            "--max-particles " + std::to_string(options_.max_particles) + " (refused before building)"};
+  launch(std::move(request), start.publish(), start.lockstep(),
+         start.has_record_dir() ? &start.record_dir() : nullptr, "start.record_dir", reply);
+}
+
+std::size_t CommandProcessor::max_checkpoint_bytes() const {
+  return options_.max_particles * kCheckpointBytesPerParticle + (std::size_t{64} << 20);
+}
+
+void CommandProcessor::restore(const v1::RestoreCheckpoint& restore, v1::Reply& reply) {
+  if (session_ && session_->active() && !restore.replace())
+    throw CommandError{v1::BUSY, "",
+                       "run " + session_->run_id() + " is in progress (" + v1::State_Name(session_->state()) +
+                           "); stop it first or send restore_checkpoint with replace"};
+  const std::string field = "restore_checkpoint.dir";
+  const std::string bytes =
+      record_roots_.read_checkpoint(restore.dir(), kCheckpointFileName, field, max_checkpoint_bytes());
+  const std::string name = (restore.dir().empty() || restore.dir().back() == '/' ? restore.dir() : restore.dir() + "/") +
+                           kCheckpointFileName;
+  RunRequest request;
   try {
-    request.publish = initial_publish_settings(setup, start.publish());
+    request.checkpoint = decode_checkpoint<kDim>(bytes, name);
+  } catch (const CheckpointError& e) {
+    throw CommandError{v1::INVALID_ARGUMENT, field, e.what()};
+  }
+  Checkpoint<kDim>& checkpoint = *request.checkpoint;
+  try {
+    request.scene.message = parse_scene_text(checkpoint.scene_text, name);
+    request.scene.setup = to_setup(request.scene.message, name);
+  } catch (const SceneError& e) {
+    throw CommandError{v1::INVALID_SCENE, "", e.what()};
+  }
+  SceneSetup& setup = request.scene.setup;
+  if (options_.threads > 0) setup.numerics.threads = options_.threads;
+  check_physical_ranges(setup, v1::INVALID_SCENE);
+  const std::size_t particles = checkpoint.simulation.particles.size();
+  if (particles > options_.max_particles)
+    throw CommandError{v1::TOO_MANY_PARTICLES, field,
+                       name + " has " + std::to_string(particles) + " particles, over the service's --max-particles " +
+                           std::to_string(options_.max_particles)};
+  RestoredFrom info{checkpoint.simulation.steps, checkpoint.simulation.time, bytes.size(),
+                        scene_hash(checkpoint.scene_text), checkpoint.threads};
+  launch(std::move(request), restore.publish(), restore.lockstep(),
+         restore.has_record_dir() ? &restore.record_dir() : nullptr, "restore_checkpoint.record_dir", reply);
+  v1::CheckpointInfo& out = *reply.mutable_checkpoint();
+  out.set_path(name);
+  out.set_step(info.step);
+  out.set_time(info.time);
+  out.set_bytes(info.bytes);
+  out.set_scene_hash(info.hash);
+  spdlog::info("run {} restored from {} at step {}, t = {} s", reply.run_id(), name, info.step, info.time);
+  if (info.threads != omp_get_max_threads())
+    spdlog::warn("{} was written with {} OpenMP threads, run {} has {}: it continues to round-off, not bit for bit",
+                 name, info.threads, reply.run_id(), omp_get_max_threads());
+}
+
+void CommandProcessor::launch(RunRequest request, const v1::PublishOptions& publish, bool lockstep,
+                              const std::string* record_dir, const std::string& record_field, v1::Reply& reply) {
+  const SceneSetup& setup = request.scene.setup;
+  try {
+    request.publish = initial_publish_settings(setup, publish);
   } catch (const PublishError& e) {
     throw CommandError{v1::INVALID_ARGUMENT, e.field, e.message};
   }
-  request.lockstep = start.lockstep();
+  request.lockstep = lockstep;
   request.run_id = run_ids_.next(setup.name);
-  if (start.has_record_dir() && !start.record_dir().empty())
-    request.record_dir = record_roots_.prepare(start.record_dir());
+  if (record_dir && !record_dir->empty())
+    request.record_dir = record_roots_.prepare(*record_dir, record_field);
   else if (options_.record_root)
-    request.record_dir = record_roots_.prepare(request.run_id);
+    request.record_dir = record_roots_.prepare(request.run_id, record_field);
 
   const std::string run_id = request.run_id;
   auto next = std::make_unique<RunSession>(std::move(request), publisher_);

@@ -65,6 +65,12 @@ class CommandProcessor {
   // True when the reply is deferred (a Step was accepted).
   bool execute(const v1::Command& command, v1::Reply& reply);
   void start(const v1::Start& start, v1::Reply& reply);
+  void restore(const v1::RestoreCheckpoint& restore, v1::Reply& reply);
+  // What start and restore share once the scene is known: publishing,
+  // the run id, the record folder, the new session replacing the current.
+  void launch(RunRequest request, const v1::PublishOptions& publish, bool lockstep, const std::string* record_dir,
+              const std::string& record_field, v1::Reply& reply);
+  std::size_t max_checkpoint_bytes() const;
   // The current run, if `command` names it; throws NO_RUN, WRONG_RUN or
   // INVALID_ARGUMENT (run_id missing).
   RunSession& named_session(const v1::Command& command, const char* action);

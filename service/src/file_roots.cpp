@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <cstring>
+#include <algorithm>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -148,12 +149,22 @@ struct ReadResult {
   bool not_found = false;  // try the next root
 };
 
-// Below `root_fd` (a copy owned by this call): the scene file's text.
+// What a read below roots is for: the words of its errors, what it accepts.
+struct ReadRules {
+  v1::ErrorCode code;       // for a file below the roots that cannot be used
+  std::string field;        // "start.scene_path"
+  std::string label;        // "scene_path", as errors name the path
+  std::string roots;        // "scene roots"
+  std::string size_option;  // what sets the size limit
+  bool text = true;         // refuse a zero byte
+};
+
+// Below `root_fd` (a copy owned by this call): the file's bytes.
 ReadResult read_below(Fd root_fd, const std::vector<std::string>& components, const std::string& shown,
-                      std::size_t max_bytes) {
+                      std::size_t max_bytes, const ReadRules& rules) {
   const auto fail = [&](std::string message) {
     ReadResult r;
-    r.error = CommandError{v1::INVALID_SCENE, "start.scene_path", "scene_path '" + shown + "': " + message};
+    r.error = CommandError{rules.code, rules.field, rules.label + " '" + shown + "': " + message};
     return r;
   };
   const std::size_t folders = components.size() - 1;
@@ -166,7 +177,7 @@ ReadResult read_below(Fd root_fd, const std::vector<std::string>& components, co
       return r;
     }
     case Walk::Link:
-      return fail("'" + walked.where + "' is a symbolic link; the service follows no link below its scene roots");
+      return fail("'" + walked.where + "' is a symbolic link; the service follows no link below its " + rules.roots);
     case Walk::NotFolder: return fail("'" + walked.where + "' is not a folder");
     case Walk::Failed: return fail("cannot open '" + walked.where + "': " + std::strerror(walked.error));
   }
@@ -180,12 +191,11 @@ ReadResult read_below(Fd root_fd, const std::vector<std::string>& components, co
     }
     return fail(std::string("cannot open it: ") + std::strerror(errno));
   }
-  if (S_ISLNK(info.st_mode))
-    return fail("is a symbolic link; the service follows no link below its scene roots");
+  if (S_ISLNK(info.st_mode)) return fail("is a symbolic link; the service follows no link below its " + rules.roots);
   // Refused from its type alone: a FIFO or a device is never opened.
   if (!S_ISREG(info.st_mode)) return fail(std::string("is ") + kind_of(info.st_mode) + ", not a regular file");
   const auto too_large = [&](std::uintmax_t size) {
-    return fail("is " + std::to_string(size) + " bytes, over the service's --max-scene-bytes " +
+    return fail("is " + std::to_string(size) + " bytes, over the service's " + rules.size_option + " " +
                 std::to_string(max_bytes));
   };
   if (static_cast<std::uintmax_t>(info.st_size) > max_bytes) return too_large(info.st_size);
@@ -193,9 +203,14 @@ ReadResult read_below(Fd root_fd, const std::vector<std::string>& components, co
   if (file.get() < 0) return fail(std::string("cannot open it: ") + std::strerror(errno));
   if (fstat(file.get(), &info) != 0 || !S_ISREG(info.st_mode))  // replaced since the first look
     return fail("is not a regular file");
-  std::string text(max_bytes + 1, '\0');
+  // Sized from the file (it may still grow, up to the limit and one byte).
+  std::string text(std::min<std::size_t>(static_cast<std::size_t>(info.st_size), max_bytes) + 1, '\0');
   std::size_t got = 0;
-  while (got < text.size()) {
+  while (true) {
+    if (got == text.size()) {
+      if (text.size() > max_bytes) break;
+      text.resize(std::min(2 * text.size(), max_bytes + 1));
+    }
     const ssize_t r = read(file.get(), text.data() + got, text.size() - got);
     if (r < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (r < 0) return fail(std::string("cannot read it: ") + std::strerror(errno));
@@ -204,10 +219,71 @@ ReadResult read_below(Fd root_fd, const std::vector<std::string>& components, co
   }
   if (got > max_bytes) return too_large(got);
   text.resize(got);
-  if (text.find('\0') != std::string::npos) return fail("is not a text file (it holds a zero byte)");
+  if (rules.text && text.find('\0') != std::string::npos) return fail("is not a text file (it holds a zero byte)");
   ReadResult r;
   r.text = std::move(text);
   return r;
+}
+
+// Reads the first of `places` that exists on a worker thread, which the
+// caller waits for at most `timeout`.
+std::string read_with_timeout(const std::vector<RootedPath>& places, const std::string& requested,
+                              std::size_t max_bytes, std::chrono::milliseconds timeout,
+                              const std::shared_ptr<std::atomic<int>>& stuck, const ReadRules& rules,
+                              const std::string& roots_text) {
+  if (stuck->load() >= kMaxStuckReads)
+    throw CommandError{rules.code, rules.field,
+                       "earlier reads are still waiting for the file system below the " + rules.roots +
+                           "; refusing more until they end"};
+  struct Job {
+    std::mutex mutex;
+    std::condition_variable done_cv;
+    bool done = false;
+    bool abandoned = false;
+    ReadResult result;
+  };
+  auto job = std::make_shared<Job>();
+  // Copies of everything the worker uses: it may outlive this call (and
+  // its caller) if the file system does not answer.
+  std::vector<std::pair<int, std::vector<std::string>>> tries;
+  for (const auto& place : places) tries.emplace_back(fcntl(place.root->fd(), F_DUPFD_CLOEXEC, 0), place.components);
+  std::thread([job, tries = std::move(tries), requested, max = max_bytes, stuck, rules]() mutable {
+    ReadResult result;
+    result.not_found = true;
+    for (auto& [fd, components] : tries) {
+      Fd root(fd);
+      fd = -1;
+      if (!result.not_found) continue;  // closes the remaining copies
+      if (root.get() < 0) {
+        result = ReadResult{};
+        result.error = CommandError{v1::INTERNAL, rules.field, "cannot open one of the " + rules.roots};
+        continue;
+      }
+      result = read_below(std::move(root), components, requested, max, rules);
+    }
+    std::lock_guard lock(job->mutex);
+    job->result = std::move(result);
+    job->done = true;
+    if (job->abandoned) --*stuck;
+    job->done_cv.notify_all();
+  }).detach();
+
+  std::unique_lock lock(job->mutex);
+  if (!job->done_cv.wait_for(lock, timeout, [&] { return job->done; })) {
+    job->abandoned = true;
+    ++*stuck;
+    throw CommandError{rules.code, rules.field,
+                       rules.label + " '" + requested + "': reading it took longer than " +
+                           std::to_string(timeout.count()) + " ms; the file system below the " + rules.roots +
+                           " does not answer"};
+  }
+  ReadResult& result = job->result;
+  if (result.error) throw *result.error;
+  if (result.not_found || !result.text)
+    throw CommandError{rules.code, rules.field,
+                       rules.label + " '" + requested + "': no such file below the " + rules.roots + " (" +
+                           roots_text + ")"};
+  return std::move(*result.text);
 }
 
 }  // namespace
@@ -285,62 +361,15 @@ std::string SceneRoots::describe() const { return describe_roots(roots_); }
 
 SceneRoots::SceneFile SceneRoots::read(const std::string& requested) const {
   const std::vector<RootedPath> places = place_below_roots(roots_, requested, "start.scene_path", "--scene-root");
-  if (stuck_->load() >= kMaxStuckReads)
-    throw CommandError{v1::INVALID_SCENE, "start.scene_path",
-                       "earlier scene reads are still waiting for the file system below the scene roots; "
-                       "refusing more until they end"};
-  struct Job {
-    std::mutex mutex;
-    std::condition_variable done_cv;
-    bool done = false;
-    bool abandoned = false;
-    ReadResult result;
-  };
-  auto job = std::make_shared<Job>();
-  // Copies of everything the worker uses: it may outlive this call (and
-  // this object) if the file system does not answer.
-  std::vector<std::pair<int, std::vector<std::string>>> tries;
-  for (const auto& place : places) tries.emplace_back(fcntl(place.root->fd(), F_DUPFD_CLOEXEC, 0), place.components);
-  std::thread([job, tries = std::move(tries), requested, max = max_bytes_, stuck = stuck_]() mutable {
-    ReadResult result;
-    result.not_found = true;
-    for (auto& [fd, components] : tries) {
-      Fd root(fd);
-      fd = -1;
-      if (!result.not_found) continue;  // closes the remaining copies
-      if (root.get() < 0) {
-        result = ReadResult{};
-        result.error = CommandError{v1::INTERNAL, "start.scene_path", "cannot open a scene root"};
-        continue;
-      }
-      result = read_below(std::move(root), components, requested, max);
-    }
-    std::lock_guard lock(job->mutex);
-    job->result = std::move(result);
-    job->done = true;
-    if (job->abandoned) --*stuck;
-    job->done_cv.notify_all();
-  }).detach();
-
-  std::unique_lock lock(job->mutex);
-  if (!job->done_cv.wait_for(lock, timeout_, [&] { return job->done; })) {
-    job->abandoned = true;
-    ++*stuck_;
-    throw CommandError{v1::INVALID_SCENE, "start.scene_path",
-                       "scene_path '" + requested + "': reading it took longer than " +
-                           std::to_string(timeout_.count()) + " ms; the file system below the scene roots does not answer"};
-  }
-  ReadResult& result = job->result;
-  if (result.error) throw *result.error;
-  if (result.not_found || !result.text)
-    throw CommandError{v1::INVALID_SCENE, "start.scene_path",
-                       "scene_path '" + requested + "': no such file below the scene roots (" + describe() + ")"};
-  return {std::move(*result.text), requested};
+  static const ReadRules rules{v1::INVALID_SCENE, "start.scene_path", "scene_path", "scene roots",
+                               "--max-scene-bytes", true};
+  return {read_with_timeout(places, requested, max_bytes_, timeout_, stuck_, rules, describe()), requested};
 }
 
 // -------------------------------------------------------------- recordings
 
-RecordRoots::RecordRoots(const std::vector<std::string>& roots) {
+RecordRoots::RecordRoots(const std::vector<std::string>& roots, std::chrono::milliseconds timeout)
+    : timeout_(timeout), stuck_(std::make_shared<std::atomic<int>>(0)) {
   for (const auto& root : roots) {
     // The operator named it: made if missing, like smps-run --out.
     std::error_code ignored;
@@ -351,12 +380,24 @@ RecordRoots::RecordRoots(const std::vector<std::string>& roots) {
 
 std::string RecordRoots::describe() const { return describe_roots(roots_); }
 
-std::filesystem::path RecordRoots::prepare(const std::string& requested) const {
-  const std::string field = "start.record_dir";
+std::string RecordRoots::read_checkpoint(const std::string& dir, const std::string& file_name, const std::string& field,
+                                         std::size_t max_bytes) const {
+  std::vector<RootedPath> places = place_below_roots(roots_, dir, field, "--record-root");
+  for (auto& place : places) place.components.push_back(file_name);
+  const ReadRules rules{v1::INVALID_ARGUMENT, field, "checkpoint", "record roots",
+                        "checkpoint limit (--max-particles x " + std::to_string(kCheckpointBytesPerParticle) +
+                            " bytes + 64 MiB)",
+                        false};
+  const std::string shown = (dir.empty() || dir.back() == '/' ? dir : dir + "/") + file_name;
+  return read_with_timeout(places, shown, max_bytes, timeout_, stuck_, rules, describe());
+}
+
+std::filesystem::path RecordRoots::prepare(const std::string& requested, const std::string& field) const {
   const std::vector<RootedPath> places = place_below_roots(roots_, requested, field, "--record-root");
   const RootedPath& place = places.front();  // relative: below the first root
+  const std::string label = field.substr(field.rfind('.') + 1);
   const auto fail = [&](std::string message) {
-    return CommandError{v1::INVALID_ARGUMENT, field, "record_dir '" + requested + "': " + message};
+    return CommandError{v1::INVALID_ARGUMENT, field, label + " '" + requested + "': " + message};
   };
   Walked walked = walk_folders(place.root->fd(), place.components, place.components.size(), true);
   switch (walked.outcome) {
@@ -372,7 +413,8 @@ std::filesystem::path RecordRoots::prepare(const std::string& requested) const {
   // would send the recording elsewhere.
   Fd folder(openat(walked.folder.get(), ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (folder.get() < 0) throw fail(std::string("cannot open it: ") + std::strerror(errno));
-  for (const char* name : {"run.json", "diagnostics.csv", "scene.pbtxt", "frames.pvd"}) {
+  for (const char* name : {"run.json", "diagnostics.csv", "scene.pbtxt", "frames.pvd", "checkpoint.smps",
+                           "checkpoint.smps.tmp"}) {
     struct stat info {};
     if (fstatat(folder.get(), name, &info, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISREG(info.st_mode))
       throw fail(std::string("holds '") + name + "', which is " + kind_of(info.st_mode) +

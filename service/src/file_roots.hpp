@@ -81,22 +81,37 @@ class SceneRoots {
   std::shared_ptr<std::atomic<int>> stuck_;  // reads past their time limit still running
 };
 
+// What a checkpoint may take per particle (about 90 bytes in 2D, 120 in 3D,
+// and room for the scene and the step timings).
+inline constexpr std::size_t kCheckpointBytesPerParticle = 256;
+
 class RecordRoots {
  public:
   // Makes each root that is missing (the operator named it).
-  explicit RecordRoots(const std::vector<std::string>& roots);
+  explicit RecordRoots(const std::vector<std::string>& roots,
+                       std::chrono::milliseconds timeout = std::chrono::milliseconds(10000));
 
-  // The folder a Start's record_dir names, made below a root if missing
-  // (each folder made, none followed through a link). Refuses a folder that
-  // holds links, or other than regular files, where a recording writes.
-  // Throws CommandError (PERMISSION_DENIED, INVALID_ARGUMENT).
-  std::filesystem::path prepare(const std::string& requested) const;
+  // The folder a Start's record_dir names (or a SaveCheckpoint's dir, as
+  // `field` says), made below a root if missing (each folder made, none
+  // followed through a link). Refuses a folder that holds links, or other
+  // than regular files, where a recording or a checkpoint writes. Throws
+  // CommandError (PERMISSION_DENIED, INVALID_ARGUMENT).
+  std::filesystem::path prepare(const std::string& requested, const std::string& field = "start.record_dir") const;
+  // The bytes of `dir`/`file_name` below a root, read as scene files are
+  // (no link followed, a regular file of at most `max_bytes`, on a worker
+  // thread waited for at most the timeout); binary allowed. Throws
+  // CommandError: PERMISSION_DENIED outside the roots, INVALID_ARGUMENT for
+  // a file below them that is missing or cannot be read.
+  std::string read_checkpoint(const std::string& dir, const std::string& file_name, const std::string& field,
+                              std::size_t max_bytes) const;
 
   bool empty() const { return roots_.empty(); }
   std::string describe() const;
 
  private:
   std::vector<std::unique_ptr<RootFolder>> roots_;
+  std::chrono::milliseconds timeout_;
+  std::shared_ptr<std::atomic<int>> stuck_;
 };
 
 }  // namespace smps::service

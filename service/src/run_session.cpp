@@ -3,6 +3,7 @@
 #include <google/protobuf/text_format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -28,12 +29,22 @@ void write_scene_text(const std::filesystem::path& dir, const v1::Scene& scene) 
 
 }  // namespace
 
+std::string checkpoint_scene_text(v1::Scene scene, const SceneSetup& setup) {
+  if (!scene.has_name()) scene.set_name(setup.name);
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(scene, &text);
+  return text;
+}
+
 RunSession::RunSession(RunRequest request, Publisher& publisher)
     : request_(std::move(request)),
       bus_(publisher, request_.run_id, request_.publish),
       state_(request_.lockstep ? v1::WAITING_FOR_STEP : v1::RUNNING) {
   try {
-    sim_ = std::make_unique<Simulation<kDim>>(request_.scene.setup);
+    if (request_.checkpoint)
+      sim_ = std::make_unique<Simulation<kDim>>(request_.scene.setup, std::move(request_.checkpoint->simulation));
+    else
+      sim_ = std::make_unique<Simulation<kDim>>(request_.scene.setup);
   } catch (const std::invalid_argument& e) {
     throw CommandError{v1::INVALID_SCENE, argument_error(e.what()).field, e.what()};
   } catch (const std::bad_alloc&) {
@@ -41,15 +52,25 @@ RunSession::RunSession(RunRequest request, Publisher& publisher)
   } catch (const std::exception& e) {
     throw CommandError{v1::INVALID_SCENE, "", e.what()};
   }
-  run_ = std::make_unique<Run<kDim>>(*sim_);
+  run_ = request_.checkpoint ? std::make_unique<Run<kDim>>(*sim_, request_.checkpoint->run)
+                             : std::make_unique<Run<kDim>>(*sim_);
   run_->add_observer(&tracker_);
   run_->add_observer(&bus_);
 }
 
 void RunSession::open_recording() {
-  if (!request_.record_dir || !file_observers_.empty()) return;
+  if (!request_.record_dir || !file_observers_.empty()) {
+    request_.checkpoint.reset();
+    return;
+  }
   try {
-    file_observers_ = make_file_observers<kDim>(request_.scene.setup, *request_.record_dir);
+    if (request_.checkpoint)
+      file_observers_ = continue_file_observers<kDim>(
+          request_.scene.setup, *request_.record_dir,
+          {request_.checkpoint->run.summary.frames, std::move(request_.checkpoint->timings)});
+    else
+      file_observers_ = make_file_observers<kDim>(request_.scene.setup, *request_.record_dir);
+    request_.checkpoint.reset();
     write_scene_text(*request_.record_dir, request_.scene.message);
   } catch (const std::exception& e) {
     file_observers_.clear();
@@ -242,6 +263,28 @@ void RunSession::snapshot(const v1::Snapshot& snapshot) {
       throw CommandError{v1::INVALID_ARGUMENT, "snapshot.fields", problem};
   }
   bus_.publish_snapshot(*sim_, selection);
+}
+
+v1::CheckpointInfo RunSession::save_checkpoint(const std::filesystem::path& dir) {
+  if (!active() && state_ != v1::STOPPED) throw CommandError{v1::NO_RUN, "", over_text() + "; nothing to continue"};
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::filesystem::path file = dir / kCheckpointFileName;
+  const Checkpoint<kDim> checkpoint =
+      make_checkpoint<kDim>(*sim_, *run_, &file_observers_, checkpoint_scene_text(request_.scene.message, setup()));
+  std::uint64_t bytes = 0;
+  try {
+    bytes = write_checkpoint(file, checkpoint);
+  } catch (const std::exception& e) {
+    throw CommandError{v1::INVALID_ARGUMENT, "save_checkpoint.dir", e.what()};
+  }
+  v1::CheckpointInfo info;
+  info.set_path(file.string());
+  info.set_step(sim_->step_count());
+  info.set_time(sim_->time());
+  info.set_bytes(bytes);
+  info.set_scene_hash(scene_hash(checkpoint.scene_text));
+  info.set_write_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return info;
 }
 
 v1::StepResult RunSession::result() const {

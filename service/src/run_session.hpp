@@ -12,6 +12,7 @@
 #include "command_error.hpp"
 #include "publish_settings.hpp"
 #include "publisher.hpp"
+#include "smps/io/checkpoint.hpp"
 #include "smps/io/output_folder.hpp"
 #include "smps/run/run.hpp"
 #include "smps/scene/scene_loader.hpp"
@@ -30,7 +31,13 @@ struct RunRequest {
   bool lockstep = false;
   PublishSettings publish;
   std::optional<std::filesystem::path> record_dir;
+  // A run restored from a checkpoint continues from it (its scene is
+  // `scene`, read from the checkpoint).
+  std::optional<Checkpoint<kDim>> checkpoint;
 };
+
+// The scene as a checkpoint records it: protobuf text, named as it runs.
+std::string checkpoint_scene_text(v1::Scene scene, const SceneSetup& setup);
 
 class RunSession {
  public:
@@ -86,6 +93,9 @@ class RunSession {
   void set_parameters(const v1::SetParameters& parameters);
   void set_wall_motion(const v1::SetWallMotion& motion);
   void snapshot(const v1::Snapshot& snapshot);
+  // Writes `dir`/checkpoint.smps (a run in progress or stopped). Throws
+  // CommandError.
+  v1::CheckpointInfo save_checkpoint(const std::filesystem::path& dir);
   // Time, step and the force on each wall group.
   v1::StepResult result() const;
 

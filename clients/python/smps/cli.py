@@ -4,7 +4,7 @@
              [--run RUN_ID] COMMAND ...
 
 Commands that act on a run (pause, resume, stop, set, step, cancel, wall,
-snapshot) name it: --run, else the run the service's status shows when
+snapshot, checkpoint) name it: --run, else the run the service's status shows when
 smps-ctl starts. Exits 0 on success; 1 with the service's message when it
 refuses a command or a run fails; 3 when no service answers within the
 timeout; 2 for usage (and a key file that cannot be used).
@@ -119,6 +119,16 @@ def _parser() -> argparse.ArgumentParser:
 
     sub.add_parser("snapshot", help="publish a full frame now")
 
+    p = sub.add_parser("checkpoint", help="write the run's checkpoint (DIR/checkpoint.smps below --record-root)")
+    p.add_argument("dir", nargs="?", help="folder below the service's --record-root (default: the run's record_dir)")
+
+    p = sub.add_parser("restore", help="start a run from DIR/checkpoint.smps, continuing where it was written")
+    p.add_argument("dir", help="folder below the service's --record-root that holds checkpoint.smps")
+    p.add_argument("--lockstep", action="store_true", help="advance only on step commands")
+    p.add_argument("--replace", action="store_true", help="stop the run in progress")
+    p.add_argument("--record-dir", help="continue the run's recording in this folder (below --record-root)")
+    _add_publish_arguments(p)
+
     p = sub.add_parser("watch", help="print status lines (and log lines) as they come")
     p.add_argument("--log", action="store_true", help="print the service's log lines too")
     p.add_argument("--frames", action="store_true", help="print a line per frame received")
@@ -190,6 +200,15 @@ def _command_start(args) -> int:
             return EXIT_REFUSED
         print(f"finished {reply.run_id}: {status.step} steps, t = {status.time:g} s")
         return 0
+
+
+def _command_restore(args) -> int:
+    with _client(args) as client:
+        reply = client.restore_checkpoint(args.dir, lockstep=args.lockstep, replace=args.replace,
+                                          publish=_publish_options(args), record_dir=args.record_dir)
+        c = reply.checkpoint
+        print(f"restored {reply.run_id} from {c.path} at step={c.step} t={c.time:.9g}")
+    return 0
 
 
 def _command_set(args) -> int:
@@ -300,7 +319,7 @@ def _command_plot(args) -> int:
     return 0
 
 
-ACTING = ("pause", "resume", "stop", "wall", "snapshot", "cancel")
+ACTING = ("pause", "resume", "stop", "wall", "snapshot", "cancel", "checkpoint")
 
 
 def _simple(args) -> int:
@@ -326,6 +345,10 @@ def _simple(args) -> int:
         elif args.command == "snapshot":
             client.snapshot()
             print("ok")
+        elif args.command == "checkpoint":
+            c = client.save_checkpoint(args.dir)
+            print(f"checkpoint {c.path}: step={c.step} t={c.time:.9g}, {c.bytes} bytes in "
+                  f"{1e3 * c.write_seconds:.0f} ms")
         elif args.command == "cancel":
             reply = client.cancel()
             print(f"cancelled at step={reply.result.step} t={reply.result.time:.9g}")
@@ -335,6 +358,7 @@ def _simple(args) -> int:
 COMMANDS = {
     "start": _command_start,
     "set": _command_set,
+    "restore": _command_restore,
     "step": _command_step,
     "watch": _command_watch,
     "record": _command_record,

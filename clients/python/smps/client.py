@@ -388,6 +388,38 @@ class Client:
         command.snapshot.precision = service_pb2.Precision.Value(precision.upper())
         return self.request(self._for_run(command, run_id), timeout)
 
+    def save_checkpoint(self, dir: Optional[str] = None, timeout: Optional[float] = None,
+                        run_id: Optional[str] = None) -> "service_pb2.CheckpointInfo":
+        """Writes the run's checkpoint, `dir`/checkpoint.smps below the
+        service's --record-root (default: the run's record_dir), at the step
+        boundary where the service takes the command. Returns what was
+        written (path, step, time, bytes)."""
+        command = Command()
+        command.save_checkpoint.SetInParent()
+        if dir is not None:
+            command.save_checkpoint.dir = os.fspath(dir)
+        return self.request(self._for_run(command, run_id), timeout).checkpoint
+
+    def restore_checkpoint(self, dir: str, *, lockstep: bool = False, replace: bool = False, publish=None,
+                           record_dir: Optional[str] = None, timeout: Optional[float] = None) -> Reply:
+        """Starts a run from `dir`/checkpoint.smps (below the service's
+        --record-root): it continues, bit for bit, the run the checkpoint
+        was written of, as a new run that this client's commands then act
+        on. `record_dir` continues that run's recording there."""
+        command = Command()
+        restore = command.restore_checkpoint
+        restore.dir = os.fspath(dir)
+        restore.lockstep = lockstep
+        restore.replace = replace
+        options = make_publish_options(publish)
+        if options is not None:
+            restore.publish.CopyFrom(options)
+        if record_dir is not None:
+            restore.record_dir = os.fspath(record_dir)
+        reply = self.request(command, timeout)
+        self.run_id = reply.run_id
+        return reply
+
     # ----------------------------------------------------------------- state
 
     def status(self, timeout: Optional[float] = None, fresh: bool = True) -> Status:

@@ -50,14 +50,14 @@ std::size_t CsvFrameWriter<Dim>::write(const ParticleSet<Dim>& ps, const std::fi
 }
 
 template <int Dim>
-CsvFrameObserver<Dim>::CsvFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content)
+CsvFrameObserver<Dim>::CsvFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content, bool append_index)
     : out_dir_(std::move(out_dir)), writer_(content) {
   const std::filesystem::path frames = out_dir_ / io_detail::kFramesFolder;
   std::filesystem::create_directories(frames);
   const std::filesystem::path index = frames / "index.csv";
-  index_ = std::fopen(index.c_str(), "w");
+  index_ = std::fopen(index.c_str(), append_index ? "a" : "w");
   if (!index_) throw std::runtime_error("cannot write " + index.string() + ": " + std::strerror(errno));
-  std::fputs("frame,step,time\n", index_);
+  if (!append_index) std::fputs("frame,step,time\n", index_);
   std::fflush(index_);
 }
 

@@ -13,6 +13,12 @@ DiagnosticsCsv::DiagnosticsCsv(const std::filesystem::path& file) : path_(file) 
   if (!file_) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
 }
 
+DiagnosticsCsv::DiagnosticsCsv(const std::filesystem::path& file, std::size_t columns)
+    : path_(file), columns_(columns) {
+  file_ = std::fopen(file.c_str(), "a");
+  if (!file_) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+}
+
 DiagnosticsCsv::~DiagnosticsCsv() {
   if (file_) std::fclose(file_);
 }

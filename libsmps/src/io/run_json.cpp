@@ -147,31 +147,33 @@ void RunJsonObserver<Dim>::on_start(const Simulation<Dim>& sim) {
 
 template <int Dim>
 void RunJsonObserver<Dim>::on_step(const Simulation<Dim>&, const StepReport& rep) {
-  stages_.neighbors_seconds += rep.seconds_neighbors;
-  stages_.operators_seconds += rep.seconds_operators;
-  stages_.ppe_assembly_seconds += rep.seconds_ppe_assembly;
-  stages_.ppe_solve_seconds += rep.seconds_ppe_solve;
-  stages_.ppe_setups += rep.ppe_setup ? 1 : 0;
-  step_seconds_ += rep.seconds_total;
-  steps_.push_back({rep.seconds_total, rep.seconds_neighbors, rep.seconds_operators, rep.seconds_ppe_assembly,
-                    rep.seconds_ppe_solve, static_cast<double>(rep.ppe_iterations)});
+  RunTimings& t = timings_;
+  t.neighbors_seconds += rep.seconds_neighbors;
+  t.operators_seconds += rep.seconds_operators;
+  t.ppe_assembly_seconds += rep.seconds_ppe_assembly;
+  t.ppe_solve_seconds += rep.seconds_ppe_solve;
+  t.ppe_setups += rep.ppe_setup ? 1 : 0;
+  t.step_seconds += rep.seconds_total;
+  t.steps.push_back({rep.seconds_total, rep.seconds_neighbors, rep.seconds_operators, rep.seconds_ppe_assembly,
+                     rep.seconds_ppe_solve, static_cast<double>(rep.ppe_iterations)});
 }
 
 template <int Dim>
 void RunJsonObserver<Dim>::on_finish(const Simulation<Dim>& sim, const RunSummary& summary) {
+  const RunTimings& t = timings_;
   RunRecord r = make_run_record(sim.setup(), summary);
   r.has_stages = true;
-  r.neighbors_seconds = stages_.neighbors_seconds;
-  r.operators_seconds = stages_.operators_seconds;
-  r.ppe_assembly_seconds = stages_.ppe_assembly_seconds;
-  r.ppe_solve_seconds = stages_.ppe_solve_seconds;
-  r.ppe_setups = stages_.ppe_setups;
-  r.output_seconds = std::max(0.0, summary.wall_seconds - step_seconds_);
-  const std::size_t first = steps_.size() / 2;
+  r.neighbors_seconds = t.neighbors_seconds;
+  r.operators_seconds = t.operators_seconds;
+  r.ppe_assembly_seconds = t.ppe_assembly_seconds;
+  r.ppe_solve_seconds = t.ppe_solve_seconds;
+  r.ppe_setups = t.ppe_setups;
+  r.output_seconds = std::max(0.0, summary.wall_seconds - t.step_seconds);
+  const std::size_t first = t.steps.size() / 2;
   std::vector<double> column;
   for (std::size_t k = 0; k < r.settled.size(); ++k) {
     column.clear();
-    for (std::size_t s = first; s < steps_.size(); ++s) column.push_back(steps_[s][k]);
+    for (std::size_t s = first; s < t.steps.size(); ++s) column.push_back(t.steps[s][k]);
     if (column.empty()) continue;
     std::nth_element(column.begin(), column.begin() + static_cast<long>(column.size() / 2), column.end());
     r.settled[k] = column[column.size() / 2];

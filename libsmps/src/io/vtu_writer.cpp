@@ -1,7 +1,10 @@
 #include "smps/io/vtu_writer.hpp"
 
 #include <bit>
+#include <charconv>
 #include <cstring>
+#include <fstream>
+#include <stdexcept>
 #include <type_traits>
 
 #include "atomic_file.hpp"
@@ -165,10 +168,55 @@ void PvdSeries::write(const std::filesystem::path& file) const {
   io_detail::write_file_atomically(file, text);
 }
 
+PvdSeries PvdSeries::read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  // One DataSet element a line, as write() puts them.
+  auto attribute = [](const std::string& line, const std::string& name, std::string& value) {
+    const std::string key = " " + name + "=\"";
+    const std::size_t start = line.find(key);
+    if (start == std::string::npos) return false;
+    const std::size_t from = start + key.size(), to = line.find('"', from);
+    if (to == std::string::npos) return false;
+    value.clear();
+    for (std::size_t i = from; i < to; ++i) {
+      static const std::pair<const char*, char> entities[] = {{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}};
+      bool replaced = false;
+      for (const auto& [text, c] : entities)
+        if (line.compare(i, std::strlen(text), text) == 0) {
+          value += c;
+          i += std::strlen(text) - 1;
+          replaced = true;
+          break;
+        }
+      if (!replaced) value += line[i];
+    }
+    return true;
+  };
+  PvdSeries series;
+  std::string line, time_text, name;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (line.find("<DataSet") == std::string::npos) continue;
+    double time = 0.0;
+    if (!attribute(line, "timestep", time_text) || !attribute(line, "file", name) ||
+        std::from_chars(time_text.data(), time_text.data() + time_text.size(), time).ec != std::errc())
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": not a DataSet with a timestep and a file");
+    series.add(time, name);
+  }
+  return series;
+}
+
 template <int Dim>
 VtuFrameObserver<Dim>::VtuFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content, VtuEncoding encoding)
     : out_dir_(std::move(out_dir)), writer_(content, encoding) {
   std::filesystem::create_directories(out_dir_ / io_detail::kFramesFolder);
+}
+
+template <int Dim>
+VtuFrameObserver<Dim>::VtuFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content, PvdSeries earlier,
+                                        VtuEncoding encoding)
+    : VtuFrameObserver(std::move(out_dir), std::move(content), encoding) {
+  series_ = std::move(earlier);
 }
 
 template <int Dim>

@@ -40,6 +40,26 @@ Run<Dim>::Run(Simulation<Dim>& sim) : sim_(sim) {
 }
 
 template <int Dim>
+Run<Dim>::Run(Simulation<Dim>& sim, const RunState& state) : Run(sim) {
+  summary_ = state.summary;
+  summary_.status = RunStatus::Running;
+  summary_.reason.clear();
+  next_frame_ = state.next_frame;
+  resumed_ = true;
+}
+
+template <int Dim>
+RunState Run<Dim>::state() const {
+  RunState s;
+  s.next_frame = next_frame_;
+  s.summary = summary_;
+  s.summary.steps = sim_.step_count();
+  s.summary.sim_time = sim_.time();
+  if (started_ && !finished_) s.summary.wall_seconds = now_seconds() - start_wall_;
+  return s;
+}
+
+template <int Dim>
 void Run<Dim>::add_observer(RunObserver<Dim>* observer) {
   observers_.push_back(observer);
 }
@@ -96,9 +116,9 @@ bool Run<Dim>::advance(double stop_at) {
   const auto& out = sim_.setup().output;
   if (!started_) {
     started_ = true;
-    start_wall_ = now_seconds();
+    start_wall_ = now_seconds() - summary_.wall_seconds;  // a resumed run's wall time goes on
     for (auto* o : observers_) o->on_start(sim_);
-    emit_output();  // frame 0: the initial state
+    if (!resumed_) emit_output();  // frame 0: the initial state
   }
   const double end = out.end_time;
   const double tol = 1e-9 * out.output_interval;

@@ -1,5 +1,8 @@
 #include "smps/step/discretisation.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace smps {
 
 template <int Dim>
@@ -27,6 +30,24 @@ void Discretisation<Dim>::update_pairs(const std::vector<Vec<Dim>>& x) {
 template <int Dim>
 void Discretisation<Dim>::update_laplacian_pairs(const std::vector<Vec<Dim>>& x) {
   pairs_.update(list_, x, nullptr, &kernels_.laplacian, nullptr);
+}
+
+template <int Dim>
+NeighborListState<Dim> Discretisation<Dim>::state() const {
+  return {list_.built_at(), list_.builds(), rebuilds_since_reorder_};
+}
+
+template <int Dim>
+void Discretisation<Dim>::restore(const NeighborListState<Dim>& state, const std::vector<ParticleKind>& kind) {
+  if (state.built_at.size() != kind.size())
+    throw std::invalid_argument("neighbour list: built at " + std::to_string(state.built_at.size()) +
+                                " positions for " + std::to_string(kind.size()) + " particles");
+  if (state.builds < 1 || state.rebuilds_since_reorder < 0)
+    throw std::invalid_argument("neighbour list: counters " + std::to_string(state.builds) + " builds, " +
+                                std::to_string(state.rebuilds_since_reorder) + " since the last reorder");
+  list_.restore(state.built_at, kind, list_radius_, state.builds);
+  rebuilds_since_reorder_ = state.rebuilds_since_reorder;
+  force_rebuild_ = false;
 }
 
 template class Discretisation<2>;

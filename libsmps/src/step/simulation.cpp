@@ -72,6 +72,7 @@ struct Simulation<Dim>::Impl {
   WallPressureModel<Dim> wall_pressure;
 
   void init();
+  void restore(SimulationState<Dim> state);
   void remove_escaped(StepReport& rep);
   void configure(const SceneSetup& next);
   double time_step(double dt_cap) const;
@@ -85,8 +86,8 @@ void Simulation<Dim>::Impl::configure(const SceneSetup& next) {
   setup = next;
   stages = std::move(built);
   gravity = to_vec<Dim>(setup.gravity);
-  wall_pressure = WallPressureModel<Dim>(setup.numerics, setup.material.density, gravity);
   stages.pressure.set_body_force(setup.material.density * gravity);
+  wall_pressure = WallPressureModel<Dim>(setup.numerics, setup.material.density, gravity);
   if (setup.numerics.threads > 0) omp_set_num_threads(setup.numerics.threads);
 }
 
@@ -119,6 +120,39 @@ void Simulation<Dim>::Impl::init() {
   }
   disc.refresh(ps, setup.numerics.reorder_interval);
   stages.surface.apply(ps, wall_pressure.pressure_kinds(ps), disc);
+}
+
+// A checkpoint's state: what init() would derive from the particles (the
+// domain, the fluid count, the list, the last step's densities and surface
+// flags) is taken from the state instead.
+template <int Dim>
+void Simulation<Dim>::Impl::restore(SimulationState<Dim> state) {
+  if (!(setup.spacing > 0.0)) throw std::invalid_argument("spacing: must be positive");
+  const auto& p = state.particles;
+  const std::size_t n = p.size();
+  if (p.velocity.size() != n || p.pressure.size() != n || p.number_density.size() != n || p.kind.size() != n ||
+      p.free_surface.size() != n || p.wall_group.size() != n || p.id.size() != n ||
+      (!p.face.empty() && p.face.size() != n))
+    throw std::invalid_argument("state: particle arrays of different lengths");
+  if (state.wall_velocity.size() != p.group_names.size())
+    throw std::invalid_argument("state: " + std::to_string(state.wall_velocity.size()) + " wall velocities for " +
+                                std::to_string(p.group_names.size()) + " wall groups");
+  for (const auto& w : setup.walls)
+    if (!w.group.empty() && p.group_index(w.group) < 0)
+      throw std::invalid_argument("walls: group '" + w.group + "' is not in the state");
+  ps = std::move(state.particles);
+  time = state.time;
+  steps = state.steps;
+  initial_fluid = state.initial_fluid;
+  removed = state.removed;
+  domain_lo = state.domain_min;
+  domain_hi = state.domain_max;
+  disc = Discretisation<Dim>(setup.numerics, setup.spacing);
+  configure(setup);
+  walls = WallGroups<Dim>(setup, ps);
+  for (std::size_t g = 0; g < state.wall_velocity.size(); ++g) walls.set_velocity(static_cast<int>(g), state.wall_velocity[g]);
+  walls.update_forces(ps);
+  disc.restore(state.list, ps.kind);
 }
 
 template <int Dim>
@@ -209,6 +243,12 @@ Simulation<Dim>::Simulation(const SceneSetup& setup, ParticleSet<Dim> particles)
 }
 
 template <int Dim>
+Simulation<Dim>::Simulation(const SceneSetup& setup, SimulationState<Dim> state) : impl_(std::make_unique<Impl>()) {
+  impl_->setup = setup;
+  impl_->restore(std::move(state));
+}
+
+template <int Dim>
 Simulation<Dim>::~Simulation() = default;
 template <int Dim>
 Simulation<Dim>::Simulation(Simulation&&) noexcept = default;
@@ -249,6 +289,21 @@ HealthCheck Simulation<Dim>::check_health() const {
 template <int Dim>
 const ParticleSet<Dim>& Simulation<Dim>::particles() const {
   return impl_->ps;
+}
+template <int Dim>
+SimulationState<Dim> Simulation<Dim>::state() const {
+  const Impl& m = *impl_;
+  SimulationState<Dim> s;
+  s.particles = m.ps;
+  s.time = m.time;
+  s.steps = m.steps;
+  s.initial_fluid = m.initial_fluid;
+  s.removed = m.removed;
+  s.domain_min = m.domain_lo;
+  s.domain_max = m.domain_hi;
+  for (std::size_t g = 0; g < m.ps.group_names.size(); ++g) s.wall_velocity.push_back(m.walls.velocity(static_cast<int>(g)));
+  s.list = m.disc.state();
+  return s;
 }
 template <int Dim>
 const SceneSetup& Simulation<Dim>::setup() const {

@@ -32,7 +32,9 @@ class CsvFrameWriter {
 template <int Dim>
 class CsvFrameObserver : public RunObserver<Dim> {
  public:
-  CsvFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content);
+  // append_index: frames/index.csv holds the frames of a run resumed from a
+  // checkpoint, with its header; new rows go after them.
+  CsvFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content, bool append_index = false);
   ~CsvFrameObserver() override;
   CsvFrameObserver(const CsvFrameObserver&) = delete;
   CsvFrameObserver& operator=(const CsvFrameObserver&) = delete;

@@ -14,6 +14,9 @@ namespace smps {
 class DiagnosticsCsv {
  public:
   explicit DiagnosticsCsv(const std::filesystem::path& file);  // truncates; throws std::runtime_error
+  // Appends to `file`, which already has its header of `columns` names (a
+  // resumed run); throws std::runtime_error.
+  DiagnosticsCsv(const std::filesystem::path& file, std::size_t columns);
   ~DiagnosticsCsv();
   DiagnosticsCsv(const DiagnosticsCsv&) = delete;
   DiagnosticsCsv& operator=(const DiagnosticsCsv&) = delete;
@@ -32,6 +35,8 @@ template <int Dim>
 class DiagnosticsCsvObserver : public RunObserver<Dim> {
  public:
   explicit DiagnosticsCsvObserver(const std::filesystem::path& file) : csv_(file) {}
+  // Appends rows after a header of `columns` names already in `file`.
+  DiagnosticsCsvObserver(const std::filesystem::path& file, std::size_t columns) : csv_(file, columns) {}
   void on_output(const Simulation<Dim>& sim, const OutputEvent& event) override;
 
  private:

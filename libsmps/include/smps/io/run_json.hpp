@@ -56,21 +56,30 @@ void write_run_json(const std::filesystem::path& file, const RunRecord& record);
 // The JSON text itself.
 std::string to_json(const RunRecord& record);
 
+// What RunJsonObserver adds up over the steps (a checkpoint carries it, so
+// that a resumed run's run.json covers the whole run).
+struct RunTimings {
+  double neighbors_seconds = 0.0, operators_seconds = 0.0, ppe_assembly_seconds = 0.0, ppe_solve_seconds = 0.0;
+  double step_seconds = 0.0;  // the steps' own wall time
+  long ppe_setups = 0;
+  std::vector<std::array<double, 6>> steps;  // each step's timings, as in RunRecord::settled
+};
+
 // Observer: writes run.json with status "running" at the start (so that a
 // crash leaves a trace) and the final record at the finish.
 template <int Dim>
 class RunJsonObserver : public RunObserver<Dim> {
  public:
-  explicit RunJsonObserver(std::filesystem::path file) : file_(std::move(file)) {}
+  explicit RunJsonObserver(std::filesystem::path file, RunTimings so_far = {})
+      : file_(std::move(file)), timings_(std::move(so_far)) {}
   void on_start(const Simulation<Dim>& sim) override;
   void on_step(const Simulation<Dim>& sim, const StepReport& report) override;
   void on_finish(const Simulation<Dim>& sim, const RunSummary& summary) override;
+  const RunTimings& timings() const { return timings_; }
 
  private:
   std::filesystem::path file_;
-  RunRecord stages_;  // the stage sums so far
-  double step_seconds_ = 0.0;
-  std::vector<std::array<double, 6>> steps_;  // each step's timings, as in RunRecord::settled
+  RunTimings timings_;
 };
 
 extern template class RunJsonObserver<2>;

@@ -47,6 +47,11 @@ class PvdSeries {
   void add(double time, std::string relative_file);
   void write(const std::filesystem::path& file) const;
   std::size_t size() const { return entries_.size(); }
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+  void keep_first(std::size_t n) { if (n < entries_.size()) entries_.resize(n); }
+  // Reads a frames.pvd that write() made; throws std::runtime_error naming
+  // the file and line when it is not one.
+  static PvdSeries read(const std::filesystem::path& file);
 
  private:
   std::vector<std::pair<double, std::string>> entries_;
@@ -58,6 +63,9 @@ template <int Dim>
 class VtuFrameObserver : public RunObserver<Dim> {
  public:
   VtuFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content,
+                   VtuEncoding encoding = VtuEncoding::Base64);
+  // Continues `earlier` (the frames of a run resumed from a checkpoint).
+  VtuFrameObserver(std::filesystem::path out_dir, FrameContent<Dim> content, PvdSeries earlier,
                    VtuEncoding encoding = VtuEncoding::Base64);
   void on_output(const Simulation<Dim>& sim, const OutputEvent& event) override;
 

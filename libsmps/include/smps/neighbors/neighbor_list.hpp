@@ -31,6 +31,14 @@ class NeighborList {
   std::size_t pairs() const { return indices_.size(); }
   double radius() const { return radius_; }
   long builds() const { return builds_; }
+  // The positions of the last build.
+  const std::vector<Vec<Dim>>& built_at() const { return built_at_; }
+  // Builds at `x` (the positions of an earlier build) and takes over that
+  // list's build count: a list restored from a checkpoint.
+  void restore(const std::vector<Vec<Dim>>& x, const std::vector<ParticleKind>& kind, double radius, long builds) {
+    build(x, kind, radius);
+    builds_ = builds;
+  }
   // Wall time spent in build() and cell_order() so far (s).
   double seconds() const { return seconds_; }
 

@@ -39,6 +39,13 @@ struct RunSummary {
   double seconds_per_particle_step() const;
 };
 
+// Run's own state between steps, for a checkpoint: the next output and the
+// summary so far (its status is Running).
+struct RunState {
+  long next_frame = 0;
+  RunSummary summary;
+};
+
 template <int Dim>
 class RunObserver {
  public:
@@ -53,6 +60,11 @@ template <int Dim>
 class Run {
  public:
   explicit Run(Simulation<Dim>& sim);
+  // Continues a run from a checkpoint (the simulation continued from the
+  // same checkpoint): observers get on_start, but no frame 0; outputs,
+  // frame numbers and the summary's counters and timings go on from
+  // `state`.
+  Run(Simulation<Dim>& sim, const RunState& state);
   void add_observer(RunObserver<Dim>* observer);  // not owned
 
   // Runs to output.end_time (or until stop() / failure). Returns the summary.
@@ -77,6 +89,8 @@ class Run {
   const RunSummary& summary() const { return summary_; }
   const Diagnostics<Dim>& diagnostics() const { return *diagnostics_; }
   double next_output_time() const;
+  // For a checkpoint, between steps.
+  RunState state() const;
 
  private:
   void emit_output();
@@ -89,6 +103,7 @@ class Run {
   StepReport last_;
   long next_frame_ = 0;
   bool started_ = false;
+  bool resumed_ = false;  // continued from a checkpoint: frame 0 is not emitted again
   bool finished_ = false;
   double start_wall_ = 0.0;
   std::vector<double> row_;

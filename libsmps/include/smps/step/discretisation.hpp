@@ -7,6 +7,7 @@
 #include "smps/operators/kernel_set.hpp"
 #include "smps/particles/particle_set.hpp"
 #include "smps/setup/numerics.hpp"
+#include "smps/step/simulation_state.hpp"
 
 namespace smps {
 
@@ -32,6 +33,14 @@ class Discretisation {
   void update_pairs(const std::vector<Vec<Dim>>& x);
   // Pair geometry and the Laplacian kernel only (the explicit viscosity).
   void update_laplacian_pairs(const std::vector<Vec<Dim>>& x);
+
+  // The list's history, for a checkpoint (SimulationState).
+  NeighborListState<Dim> state() const;
+  // Builds the list exactly as it was when `state` was exported (from the
+  // positions it was built at, not the particles' current ones) and takes
+  // over its counters, so that later refreshes rebuild and reorder at the
+  // same steps. Throws std::invalid_argument when the sizes disagree.
+  void restore(const NeighborListState<Dim>& state, const std::vector<ParticleKind>& kind);
 
  private:
   KernelSet kernels_;

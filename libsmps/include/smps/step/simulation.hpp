@@ -4,7 +4,8 @@
 // time step, prediction, density and surface, pressure, correction,
 // collision. It derives everything it can (neighbour lists, reference
 // densities, surface flags, correction matrices) from the particles, so a
-// restart from any ParticleSet is safe.
+// restart from any ParticleSet is safe; an exact continuation (a checkpoint)
+// goes through SimulationState.
 #include <limits>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "smps/particles/particle_set.hpp"
 #include "smps/setup/scene_setup.hpp"
+#include "smps/step/simulation_state.hpp"
 #include "smps/step/step_report.hpp"
 #include "smps/step/time_step.hpp"
 
@@ -31,6 +33,12 @@ class Simulation {
   // Starts from given particles (tests, restarts). Group names must match the
   // setup's walls where walls move.
   Simulation(const SceneSetup& setup, ParticleSet<Dim> particles);
+  // Continues from an exported state (smps/step/simulation_state.hpp):
+  // with the setup in force when it was exported and the same number of
+  // OpenMP threads, the steps are bit for bit those the exporting
+  // simulation would have taken. Throws std::invalid_argument when the
+  // state does not fit the setup (array sizes, wall groups).
+  Simulation(const SceneSetup& setup, SimulationState<Dim> state);
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -45,6 +53,8 @@ class Simulation {
   HealthCheck check_health() const;
 
   const ParticleSet<Dim>& particles() const;
+  // Everything the next steps depend on, between steps (a copy).
+  SimulationState<Dim> state() const;
   const SceneSetup& setup() const;
   double time() const;
   long step_count() const;
