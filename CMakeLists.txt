@@ -35,6 +35,7 @@ add_subdirectory(libsmps)
 add_subdirectory(clients)
 if(SMPS_BUILD_SERVICE)
   pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+  add_subdirectory(messages/lcm)
   add_subdirectory(service)
 endif()
 

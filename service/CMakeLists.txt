@@ -6,7 +6,7 @@ pkg_check_modules(SMPS_GLIB REQUIRED IMPORTED_TARGET glib-2.0)
 
 add_library(smps_service_lib STATIC ${SMPS_SERVICE_SOURCES})
 target_include_directories(smps_service_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(smps_service_lib PUBLIC smps_core smps_io smps_scene smps_messages spdlog::spdlog PkgConfig::LCM PkgConfig::SMPS_GLIB)
+target_link_libraries(smps_service_lib PUBLIC smps_core smps_io smps_scene smps_messages smps_lcm_types spdlog::spdlog PkgConfig::LCM PkgConfig::SMPS_GLIB)
 target_compile_options(smps_service_lib PRIVATE -Wall -Wextra)
 
 add_executable(smps-service main.cpp)

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "lcm_types.hpp"
 #include "smps/v1/service.pb.h"
 #include "utf8_text.hpp"
 
@@ -31,6 +32,7 @@ void BusLogSink::sink_it_(const spdlog::details::log_msg& message) {
   if (text.size() > kMaxLineBytes) text = valid_utf8(text.substr(0, kMaxLineBytes)) + " ...";
   line.set_message(text);
   publisher_->send(publisher_->channels().log, line);
+  publisher_->send_bytes(publisher_->channels().log_lcm, lcm_log(line));
 }
 
 }  // namespace smps::service

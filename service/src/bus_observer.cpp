@@ -1,6 +1,7 @@
 #include "bus_observer.hpp"
 
 #include "frame_snapshot.hpp"
+#include "lcm_types.hpp"
 #include "smps/v1/service.pb.h"
 
 namespace smps::service {
@@ -59,6 +60,7 @@ void BusObserver<Dim>::on_output(const Simulation<Dim>& sim, const OutputEvent& 
     for (const auto& name : *event.names) row.add_names(name);
     row.mutable_values()->Add(event.values->begin(), event.values->end());
     publisher_.send(publisher_.channels().diag, row);
+    publisher_.send_bytes(publisher_.channels().diag_lcm, lcm_diagnostics(row));
   }
   if (last_frame_step_ != event.step && schedule_.due_at_output(settings_, event.frame)) publish_frame(sim);
 }

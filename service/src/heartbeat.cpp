@@ -1,5 +1,7 @@
 #include "heartbeat.hpp"
 
+#include "lcm_types.hpp"
+
 namespace smps::service {
 
 Heartbeat::Heartbeat(StatusBoard& board, Publisher& publisher, std::string service_id,
@@ -29,6 +31,7 @@ void Heartbeat::beat() {
   status.set_frames_published(this_run ? stats.run_frames_published : 0);
   status.set_frames_dropped(this_run ? stats.run_frames_dropped : 0);
   publisher_.send(publisher_.channels().status, status);
+  publisher_.send_bytes(publisher_.channels().status_lcm, lcm_status(status));
 }
 
 void Heartbeat::stop() {
