@@ -23,8 +23,11 @@ REFERENCE = HERE.parent / "reference"
 
 
 def read(path):
-    data = np.genfromtxt(path, delimiter=",", names=True, comments="#")
-    return data
+    """Columns of a reference CSV by name (the '#' lines are provenance)."""
+    lines = [line for line in Path(path).read_text().splitlines() if line and not line.startswith("#")]
+    names = lines[0].split(",")
+    data = np.loadtxt(lines[1:], delimiter=",", ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(names)}
 
 
 def meshes(case):

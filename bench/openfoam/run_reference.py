@@ -8,7 +8,7 @@ fraction alpha.water of every output time and measures
 
   width    full width of the liquid body (the alpha = 0.5 contour), from
            the half domain by doubling;
-  contact  full wetted width: the same, in the first cell row on the plate;
+  contact  full wetted width: the same, in the two cell rows on the plate;
   height   top of the liquid body above the plate.
 
 Spray is left out: only the connected liquid region (alpha >= 0.5, cells
@@ -377,7 +377,10 @@ def measure(alpha_grid, dx):
     half_width = 0.0
     for j in np.nonzero(body.any(axis=1))[0]:
         half_width = max(half_width, edge_crossing(alpha_grid[j], body[j], dx))
-    half_contact = edge_crossing(alpha_grid[0], body[0], dx)
+    # The two cell rows on the plate: under a viscous drop a film of air and
+    # liquid about one cell thick stays on the plate (alpha < 0.5 in the
+    # first row), and the liquid resting on it is in the second.
+    half_contact = max(edge_crossing(alpha_grid[j], body[j], dx) for j in (0, 1))
     height = 0.0
     for i in np.nonzero(body.any(axis=0))[0]:
         height = max(height, edge_crossing(alpha_grid[:, i], body[:, i], dx))
@@ -502,7 +505,7 @@ def provenance(case_name, case, mesh, info, version, command):
         "  body): at most {:.1e} of it.".format(info["spray_max"]),
         "widths: extent of the alpha.water = 0.5 contour of the connected liquid body holding the",
         "  most liquid (spray left out), doubled from the half domain; contact = the same in the",
-        "  first cell row on the plate; height = top of that body above the plate.",
+        "  two cell rows on the plate (y < 2 dx); height = top of that body above the plate.",
         "command: " + command,
     ]
     return lines
