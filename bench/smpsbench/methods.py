@@ -4,6 +4,8 @@
 METHODS = {
     "MPS": ["numerics.method=MPS"],
     "SMPS": ["numerics.method=SMPS"],
+    # The recommended preset: SMPS + the mixed source (gamma 0.05) + the collision model.
+    "SMPS_PLUS": ["numerics.method=SMPS_PLUS"],
     # One half of SMPS each: the modified quintic kernel (h = 1.2 l0) inside
     # the standard MPS gradient, and the symmetric gradient with MPS's kernel.
     "MPS+kernel": ["numerics.method=MPS", "numerics.gradient_kernel.type=MODIFIED_QUINTIC",
@@ -17,6 +19,8 @@ METHODS = {
 DESCRIPTIONS = {
     "MPS": "standard MPS: rational kernel re/r - 1 (re = 2.1 l0), MPS gradient",
     "SMPS": "SMPS: modified quintic kernel (3h = 3.6 l0) and symmetric gradient",
+    "SMPS_PLUS": "the recommended preset: SMPS + the mixed PPE source of Tanaka and Masunaga (2010, gamma 0.05) "
+                 "+ the collision model of Koshizuka, Nobe and Oka (1998)",
     "MPS+kernel": "MPS gradient with the modified quintic kernel (3.6 l0): the kernel half of SMPS",
     "SMPS-gradient": "symmetric gradient with the rational kernel (2.1 l0): the gradient half of SMPS",
     "SMPS-own-ref": "SMPS with the gradient subtracting p_i rather than the neighbourhood minimum p_i_min "
@@ -28,5 +32,5 @@ SOLVERS = {
     "PCG": ["numerics.solver=PCG"],
 }
 
-COLORS = {"MPS": "tab:blue", "SMPS": "tab:red", "MPS+kernel": "tab:green", "SMPS-gradient": "tab:orange",
+COLORS = {"MPS": "tab:blue", "SMPS": "tab:red", "SMPS_PLUS": "black", "MPS+kernel": "tab:green", "SMPS-gradient": "tab:orange",
           "SMPS-own-ref": "tab:purple"}

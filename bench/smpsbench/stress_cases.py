@@ -65,7 +65,7 @@ def droplet(multiple, t_star_end=3.0, sweep="", collision=True):
         name=f"droplet_{multiple:g}x" + ("" if collision else "_no_collision"),
         title=f"droplet impact at {v:g} m/s ({multiple:g} x), to t* = {t_star_end:g}"
         + ("" if collision else ", collision model off"),
-        scene=os.path.join(SCENES, "droplet_impact.pbtxt"), l0=DROP_L0,
+        scene=os.path.join(SCENES, "droplet_splash.pbtxt"), l0=DROP_L0,
         overrides=[f"fluid[0].velocity.uniform.y={-v:g}", f"output.diagnostics[0].reference_speed={v:g}",
                    f"numerics.collision={'true' if collision else 'false'}",
                    f"output.end_time={t_star_end * DROP_D0 / v:.6g}", f"output.output_interval={0.05 * DROP_D0 / v:.6g}"]
