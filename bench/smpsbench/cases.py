@@ -145,7 +145,7 @@ DAM_BREAK = Case(
 )
 
 
-# --- droplet impact --------------------------------------------------------
+# --- droplet splash: the fast inertial impact (scenes/droplet_splash.pbtxt) --------------------------------
 
 DROP_D0 = 0.01
 DROP_V = 2.0
@@ -197,8 +197,8 @@ def drop_self_convergence(rows_by_spacing):
 
 
 DROPLET = Case(
-    name="droplet_impact",
-    scene=os.path.join(SCENES, "droplet_impact.pbtxt"),
+    name="droplet_splash",
+    scene=os.path.join(SCENES, "droplet_splash.pbtxt"),
     norm=f"RMS over outputs t* in (0, {DROP_T_STAR_END:g}] of D/D0 minus D/D0 of the same method at the finest "
          "resolution (self-convergence; no exact curve exists)",
     resolutions=[DROP_D0 / 20, DROP_D0 / 30, DROP_D0 / 40],
@@ -208,6 +208,44 @@ DROPLET = Case(
                f"output.output_interval={0.02 * DROP_D0 / DROP_V:g}", "output.frame_format=NONE"],
     error=_drop_error,
     curve_columns=["t_star", "D_over_D0", "contact_over_D0"],
+)
+
+
+# --- droplet impact: the SMPS paper's case (Fang et al. 2006) against the interFoam solution ---------------
+
+PAPER_D0 = 0.02
+PAPER_END = 0.15
+PAPER_SKIP = 0.005  # s: the width is within 1e-4 of D0 before the drop nears the plate; the error counts from here
+
+
+def _paper_drop_error(result, spacing):
+    """Width D/D0 against the interFoam solution on D0/80 (bench/reference/droplet_impact_interfoam.csv),
+    interpolated to the run's output times: the largest relative difference |D - D_ref| / D_ref over the outputs
+    (the issue's "at every output") and its RMS."""
+    t = np.array(result.column("time")) if result.column("time") else np.array([])
+    D = np.array(result.column("D_over_D0"))
+    if len(t) < 2:
+        return {"error": NAN}
+    rt, rD = ref.droplet_impact_interfoam()
+    w = (t >= PAPER_SKIP - 1e-12) & (t <= rt[-1] + 1e-12)
+    if not w.any():
+        return {"error": NAN}
+    rel = np.abs(D[w] - np.interp(t[w], rt, rD)) / np.interp(t[w], rt, rD)
+    return {"error": float(np.max(rel)), "rms_relative": float(np.sqrt(np.mean(rel**2))),
+            "t_reached": float(t[-1])}
+
+
+PAPER_DROP = Case(
+    name="droplet_impact",
+    scene=os.path.join(SCENES, "droplet_impact.pbtxt"),
+    norm="largest relative difference |D - D_ref| / D_ref of the width over the outputs from t = 0.005 s to "
+         "0.15 s, against OpenFOAM interFoam on D0/80 (bench/reference/droplet_impact_interfoam.csv)",
+    resolutions=[PAPER_D0 / 20, PAPER_D0 / 30, PAPER_D0 / 40],
+    quick_resolutions=[],
+    label=lambda s: f"D0/{PAPER_D0 / s:.0f}",
+    overrides=[f"output.end_time={PAPER_END:g}", "output.output_interval=0.0025", "output.frame_format=NONE"],
+    error=_paper_drop_error,
+    curve_columns=["time", "t_star", "D_over_D0", "contact_over_D0"],
 )
 
 
@@ -254,7 +292,7 @@ FREE_FALL = Case(
 )
 
 
-CASES = {c.name: c for c in [ELLIPTIC, HYDROSTATIC, DAM_BREAK, DROPLET, FREE_FALL]}
+CASES = {c.name: c for c in [ELLIPTIC, HYDROSTATIC, DAM_BREAK, PAPER_DROP, DROPLET, FREE_FALL]}
 
 
 def fmt_spacing(s):

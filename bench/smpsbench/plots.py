@@ -98,8 +98,45 @@ def convergence(data, outdir):
     return _save(fig, os.path.join(outdir, "convergence.png"))
 
 
-def droplet(data, outdir):
+def paper_drop(data, outdir):
+    """The paper's drop impact: width and contact width against the interFoam solution, every resolution."""
     case = "droplet_impact"
+    if not _runs(data, case):
+        return None
+    rt, rD = ref.droplet_impact_interfoam()
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    a1.plot(rt, rD, "k-", lw=2, label="interFoam D0/80")
+    for m in METHODS:
+        for k, r in enumerate(sorted(_runs(data, case, "PCG", m), key=lambda r: -r["spacing"])):
+            c = r["curves"]
+            if not c.get("time"):
+                continue
+            alpha = 0.4 + 0.3 * k
+            lab = f"{m} {r['resolution']}" + ("" if r["status"] == "completed" else f" ({r['status']})")
+            a1.plot(c["time"], c["D_over_D0"], style_of(m), color=COLORS[m], alpha=alpha, label=lab)
+            t, D = np.array(c["time"]), np.array(c["D_over_D0"])
+            w = t >= 0.005
+            a2.plot(t[w], 100 * (D[w] - np.interp(t[w], rt, rD)) / np.interp(t[w], rt, rD), style_of(m),
+                    color=COLORS[m], alpha=alpha, label=lab)
+    a2.axhspan(-3, 3, color="0.85", zorder=0, label="3 % of the grid solution")
+    a1.set_title("width of the liquid, spray left out")
+    a1.set_xlabel("t (s)")
+    a1.set_ylabel("D / D0")
+    a2.set_title("difference to interFoam D0/80")
+    a2.set_xlabel("t (s)")
+    a2.set_ylabel("(D - D_ref) / D_ref (%)")
+    for a in (a1, a2):
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=6)
+    return _save(fig, os.path.join(outdir, "droplet_impact_width.png"))
+
+
+def style_of(method):
+    return "-" if method in ("MPS", "SMPS", "SMPS_PLUS") else "--"
+
+
+def droplet(data, outdir):
+    case = "droplet_splash"
     fine = _finest(data, case)
     if fine is None:
         return None
@@ -217,7 +254,8 @@ def make_all(data, outdir):
         p = frontier(data, case, outdir)
         if p:
             images[f"frontier_{case}"] = p
-    for name, fn in (("convergence", convergence), ("droplet", droplet), ("dam_front", dam_front),
+    for name, fn in (("convergence", convergence), ("paper_drop", paper_drop), ("droplet", droplet),
+                     ("dam_front", dam_front),
                      ("ellipse", ellipse), ("scaling", scaling)):
         p = fn(data, outdir)
         if p:

@@ -53,6 +53,16 @@ def _read_csv_rows(path):
     return header, np.array(rows)
 
 
+REFERENCE = os.path.join(REPO, "bench", "reference")
+
+
+def droplet_impact_interfoam():
+    """(t, D/D0): the width of the paper's drop impact from OpenFOAM interFoam on the finest mesh (D0/80); the
+    file's header gives the solver, mesh, time-step control and the grid difference to D0/40."""
+    header, a = _read_csv_rows(os.path.join(REFERENCE, "droplet_impact_interfoam.csv"))
+    return a[:, header.index("time")], a[:, header.index("width_over_D0")]
+
+
 def dambreak_koshizuka_oka():
     """(T, Z): surge front z/L against T = t sqrt(2 g / L), Koshizuka and Oka (1996)."""
     header, a = _read_csv_rows(os.path.join(DATA, "dambreak_koshizuka_oka_1996_front.csv"))

@@ -10,7 +10,8 @@ CASE_TITLES = {
     "elliptic_drop": "Elliptical drop (Monaghan 1994), exact",
     "hydrostatic": "Hydrostatic tank, exact",
     "dam_break": "Dam break against Koshizuka & Oka (1996) and Martin & Moyce (1952)",
-    "droplet_impact": "Droplet impact, convergence under refinement",
+    "droplet_impact": "Droplet impact, the SMPS paper's case (Fang et al. 2006), against OpenFOAM interFoam",
+    "droplet_splash": "Droplet splash (fast impact, Re = 200), convergence under refinement",
     "free_fall": "Free-falling block, exact",
 }
 
@@ -26,7 +27,11 @@ CASE_NOTES = {
                  "computation without a gate does not see, so computed fronts run ahead of the data and the gap "
                  "need not shrink under refinement (it is a model difference, not only a discretisation error). "
                  "Digitisations of the Koshizuka-Oka figure also differ by up to about 8 %.",
-    "droplet_impact": "No exact D/D0(t*) exists, so the error is the distance to the same method's finest run: "
+    "droplet_impact": "The reference is a grid solution, not an exact one: interFoam (VOF, water and air) on D0/80, "
+                      "whose width differs from the D0/40 solution by at most 2.5 % of D0 "
+                      "(bench/openfoam/README.md). `D_over_D0` is the largest extent of the connected liquid, spray "
+                      "left out, as the reference measures it.",
+    "droplet_splash": "No exact D/D0(t*) exists, so the error is the distance to the same method's finest run: "
                       "it measures convergence, not accuracy. `D_over_D0` leaves out detached spray. The scene's "
                       "collision model is on, for every method alike.",
     "free_fall": "Uniform translation keeps every particle's neighbourhood as it was, so the PPE source vanishes "
@@ -40,7 +45,8 @@ EXTRA_COLUMN = {
     "elliptic_drop": ("area_drift_final", "area drift a b / R² - 1 at the end"),
     "hydrostatic": ("max_error_late", "max error (same average)"),
     "dam_break": ("error_martin_moyce", "RMS vs Martin & Moyce"),
-    "droplet_impact": ("contact_prefactor_over_2", "contact prefactor / 2"),
+    "droplet_impact": ("rms_relative", "RMS relative width difference"),
+    "droplet_splash": ("contact_prefactor_over_2", "contact prefactor / 2"),
     "free_fall": ("max_pressure_over_rho_g_h", "max abs(p) / (rho g h)"),
 }
 
@@ -91,7 +97,7 @@ def headline(data, solver="PCG"):
                 _one(data, case=case, method="SMPS", solver=solver, spacing=s)
             if mps is None or smps is None:
                 continue
-            if case == "droplet_impact" and not (_ok(mps.get("error")) or _ok(smps.get("error"))):
+            if case == "droplet_splash" and not (_ok(mps.get("error")) or _ok(smps.get("error"))):
                 continue  # the finest droplet run is the reference of the others
             rows.append((case, mps, smps))
             break
@@ -324,9 +330,9 @@ def _droplet_table(data):
     lines = ["| resolution | method | status | contact exponent | prefactor / 2 (1 = geometric, 1.41 = Wagner) |"
              " RMS vs 2 sqrt(t* - t*²) | D/D0 at the end | error vs finest |",
              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for s in _spacings(data, "droplet_impact"):
+    for s in _spacings(data, "droplet_splash"):
         for m in METHODS:
-            r = _one(data, case="droplet_impact", method=m, solver="PCG", spacing=s)
+            r = _one(data, case="droplet_splash", method=m, solver="PCG", spacing=s)
             if r is None:
                 continue
             D = r["curves"].get("D_over_D0") or [None]
@@ -411,6 +417,8 @@ def write_benchmarks_md(data, images, path):
         if case == "dam_break":
             L += _img(images, "dam_front", docs_dir, "dam-break front")
         if case == "droplet_impact":
+            L += _img(images, "paper_drop", docs_dir, "droplet impact width against interFoam")
+        if case == "droplet_splash":
             L += _img(images, "droplet", docs_dir, "droplet width")
             L += ["Early contact: a cylinder of diameter D0 moving at V has, after sinking h = V t into the plane, "
                   "a chord of half-width r = sqrt(2 R h - h²) ≈ sqrt(2 R V t) = sqrt(D0 V t), so the contact width "
