@@ -35,6 +35,7 @@ std::string lcm_status(const v1::Status& s) {
   m.ppe_iterations = s.ppe_iterations();
   m.ppe_residual = s.ppe_residual();
   m.fluid_particles = static_cast<int64_t>(s.counts().fluid());
+  m.removed_particles = static_cast<int64_t>(s.counts().removed());
   m.wall_particles = static_cast<int64_t>(s.counts().wall());
   m.dummy_particles = static_cast<int64_t>(s.counts().dummy());
   m.max_speed = s.stability().max_speed();

@@ -29,9 +29,10 @@ void report_status(const RunSession* session, StatusBoard& board) {
     status.set_ppe_iterations(last.ppe_iterations);
     status.set_ppe_residual(last.ppe_residual);
     auto* counts = status.mutable_counts();
-    counts->set_fluid(summary.fluid);
+    counts->set_fluid(sim.particles().count(ParticleKind::Fluid));  // removed fluid is gone
     counts->set_wall(summary.wall);
     counts->set_dummy(summary.dummy);
+    counts->set_removed(sim.removed_count());
     auto* stability = status.mutable_stability();
     stability->set_max_speed(last.max_speed);
     stability->set_courant_number(last.max_speed * last.dt / sim.spacing());

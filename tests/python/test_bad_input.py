@@ -87,6 +87,19 @@ def test_an_unstable_run_ends_as_failed_and_the_service_stays_up(service):
     client.wait_until_finished(again.run_id, timeout=60)
 
 
+def test_fluid_that_leaves_the_domain_is_counted_in_the_status(service):
+    client = service.client(frames=False)
+    scene = scenes.escaping_block(speed=5.0)  # 16 particles, 0.1 m from the domain's edge at 5 m/s
+    scene.max_removed_fraction = 1.0  # take them all out rather than fail
+    scene.output.end_time = 0.1
+    reply = client.start(scene)
+    client.wait_until_finished(reply.run_id, timeout=60)
+    status = client.status()
+    assert state_name(status.state) == "FINISHED"
+    # The whole block crosses the edge by t = (0.1 + 0.04) / 5 = 0.028 s, long before the end.
+    assert status.counts.removed == 16 and status.counts.fluid == 0
+
+
 def test_a_scene_over_max_particles_is_refused(start_service):
     service = start_service("--max-particles", "50")
     client = service.client(frames=False)
