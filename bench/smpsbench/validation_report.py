@@ -74,6 +74,47 @@ def _verdicts(data):
     return lines
 
 
+def _compressible_stress(data):
+    """The paper's claim on the compressed block: the same source and collision model for every method, so that
+    the kernel and the gradient are all that differ; which halves of SMPS it takes is read off the runs."""
+    by = {r["method"]: r for r in _main_rows(data) if r["case"] == "compressed_block"}
+    if not ("MPS" in by and "SMPS" in by):
+        return ["(the compressed block was not run with MPS and SMPS)"]
+    L = ["The compressed block starts at 1.23 n0. A number-density source restores n0 within one step, which throws "
+         "the block's edge out at about (e/d) L / dt (some 10 m/s at dt = 1 ms) and runs away as the Courant limit "
+         "shrinks dt: no method survives it, and the scene therefore uses the mixed source with gamma = 0.01 "
+         "(gamma = 0.05 still runs away within 7 ms) and the collision model, for every method alike "
+         "(scenes/compressed_block.pbtxt). What then differs between the columns is the kernel and the gradient "
+         "alone, the two halves of SMPS:", ""]
+    names = {"MPS": "standard MPS (rational kernel, MPS gradient)",
+             "SMPS": "SMPS (modified quintic kernel, symmetric gradient)",
+             "MPS+kernel": "the SMPS kernel alone, inside the MPS gradient",
+             "SMPS-gradient": "the symmetric gradient alone, with the rational kernel",
+             "SMPS-own-ref": "SMPS with p_i as the gradient's reference",
+             "SMPS_PLUS": "the recommended preset"}
+    for m in METHODS:
+        r = by.get(m)
+        if r is not None:
+            L.append(f"- {names.get(m, m)}: {_cell(r)}")
+    mps, smps = by["MPS"], by["SMPS"]
+    halves = [m for m in ("MPS+kernel", "SMPS-gradient") if m in by and by[m]["survived"]]
+    L.append("")
+    if smps["survived"] and not mps["survived"]:
+        v = (f"Standard MPS fails at {f(mps['failure_time'], '.3g')} s ({mps['failed_first']}) where SMPS survives: "
+             "the instability shows, and SMPS removes it, as the paper claims.")
+        if len(halves) == 2:
+            v += " Either half of SMPS alone removes it too."
+        elif halves:
+            v += f" Of its halves, {' and '.join(names[h] for h in halves)} is enough."
+        else:
+            v += " Neither half alone is enough: it takes both."
+    elif smps["survived"] and mps["survived"]:
+        v = "Both survive: the case does not show an instability of standard MPS that SMPS removes."
+    else:
+        v = "SMPS does not survive either: the claim is not reproduced here."
+    return L + [v]
+
+
 def _sweep_table(data):
     rows = [r for r in data["runs"] if r.get("sweep")]
     if not rows:
@@ -208,6 +249,7 @@ def write(data, docs):
         by = {r["method"]: r for r in main if r["case"] == case}
         L.append(f"| {title} | " + " | ".join(_cell(by.get(m)) for m in METHODS) + " |")
     L += ["", "### SMPS against standard MPS", ""] + _verdicts(data)
+    L += ["", "## The compressed block: the compressible-stress instability", ""] + _compressible_stress(data)
     L += ["", "## Hydrostatic tank held for 20,000 steps: pressure noise", "",
           f"Pressure error as in the benchmark (RMS over the fluid of |p - ρ g (H - y)| / (ρ g H)); mean and "
           f"standard deviation over the outputs from t = {meta['noise_from']:g} s (after the start-up from p = 0) "
