@@ -171,10 +171,11 @@ void log_lines(spdlog::level::level_enum level, const std::string& text) {
 }
 
 // One log line per step that took fluid out of the domain.
-class RemovalLogger final : public smps::RunObserver<2> {
+template <int Dim>
+class RemovalLogger final : public smps::RunObserver<Dim> {
  public:
-  void on_step(const smps::Simulation<2>& sim, const smps::StepReport& report) override {
-    if (!report.removed.empty()) spdlog::warn("{}", smps::removal_note(report, sim.removed_count(), 2));
+  void on_step(const smps::Simulation<Dim>& sim, const smps::StepReport& report) override {
+    if (!report.removed.empty()) spdlog::warn("{}", smps::removal_note(report, sim.removed_count(), Dim));
   }
 };
 
@@ -232,8 +233,9 @@ class CheckpointSchedule {
 
 // Writes DIR/checkpoint.smps; a failure is logged and the run goes on (the
 // previous checkpoint, if any, stays whole).
-void save_checkpoint(const std::filesystem::path& out, const smps::Simulation<2>& sim, const smps::Run<2>& run,
-                     const smps::ObserverList<2>& observers, const std::string& text) {
+template <int Dim>
+void save_checkpoint(const std::filesystem::path& out, const smps::Simulation<Dim>& sim, const smps::Run<Dim>& run,
+                     const smps::ObserverList<Dim>& observers, const std::string& text) {
   const auto t0 = Clock::now();
   const std::filesystem::path file = out / smps::kCheckpointFileName;
   try {
@@ -246,14 +248,16 @@ void save_checkpoint(const std::filesystem::path& out, const smps::Simulation<2>
   }
 }
 
-int run_scene(const Arguments& args) {
+// The run, in the scene's (or the checkpoint's) dimension.
+template <int Dim>
+int run_in(const Arguments& args) {
   smps::LoadedScene scene;
-  std::optional<smps::Checkpoint<2>> checkpoint;
+  std::optional<smps::Checkpoint<Dim>> checkpoint;
   std::string source = args.scene;
   if (args.resume) {
     const std::filesystem::path file = *args.resume / smps::kCheckpointFileName;
     try {
-      checkpoint = smps::read_checkpoint<2>(file);
+      checkpoint = smps::read_checkpoint<Dim>(file);
     } catch (const smps::CheckpointError& e) {
       spdlog::error("cannot resume: {}", e.what());
       return kExitBadInput;
@@ -297,7 +301,7 @@ int run_scene(const Arguments& args) {
                  "not bit for bit (--threads {} would)",
                  checkpoint->threads, omp_get_max_threads(), checkpoint->threads);
 
-  std::optional<smps::Simulation<2>> sim;
+  std::optional<smps::Simulation<Dim>> sim;
   try {
     if (checkpoint)
       sim.emplace(setup, std::move(checkpoint->simulation));
@@ -320,25 +324,25 @@ int run_scene(const Arguments& args) {
     spdlog::info("resuming at step {}, t = {} s, after {} outputs", sim->step_count(), sim->time(),
                  checkpoint->run.summary.frames);
 
-  smps::ObserverList<2> observers;
+  smps::ObserverList<Dim> observers;
   try {
     if (checkpoint)
-      observers = smps::continue_file_observers<2>(setup, out, {checkpoint->run.summary.frames, checkpoint->timings});
+      observers = smps::continue_file_observers<Dim>(setup, out, {checkpoint->run.summary.frames, checkpoint->timings});
     else
-      observers = smps::make_file_observers<2>(setup, out);
+      observers = smps::make_file_observers<Dim>(setup, out);
   } catch (const std::exception& e) {
     spdlog::error("cannot {} the output folder {}: {}", checkpoint ? "continue" : "prepare", out.string(), e.what());
     return kExitBadInput;
   }
-  observers.push_back(std::make_unique<RemovalLogger>());
+  observers.push_back(std::make_unique<RemovalLogger<Dim>>());
   if (!args.quiet) {
     smps::ProgressOptions progress;
     progress.rewrite_line = isatty(fileno(stderr)) != 0;
     if (!progress.rewrite_line) progress.min_interval_seconds = 10.0;  // a log file wants few lines
-    observers.push_back(std::make_unique<smps::ProgressPrinter<2>>(progress));
+    observers.push_back(std::make_unique<smps::ProgressPrinter<Dim>>(progress));
   }
 
-  std::optional<smps::Run<2>> run;
+  std::optional<smps::Run<Dim>> run;
   if (checkpoint)
     run.emplace(*sim, checkpoint->run);
   else
@@ -407,6 +411,24 @@ int run_scene(const Arguments& args) {
   spdlog::error("failed at step {}, t = {} s: {}", s.steps, s.sim_time, s.reason);
   return kExitFailed;
 }
+
+// 2 or 3: the checkpoint's dimension when resuming, else the scene's. Any
+// error here is reported by run_in, which reads them again; 2 stands in.
+int dimension_of(const Arguments& args) {
+  try {
+    if (args.resume) {
+      const std::filesystem::path file = *args.resume / smps::kCheckpointFileName;
+      const int d = smps::read_checkpoint_info(smps::read_checkpoint_bytes(file), file.string()).dimension;
+      if (!args.scene.empty()) return smps::load_scene(args.scene, args.overrides).setup.dimension;
+      return d;
+    }
+    return smps::load_scene(args.scene, args.overrides).setup.dimension;
+  } catch (const std::exception&) {
+    return 2;
+  }
+}
+
+int run_scene(const Arguments& args) { return dimension_of(args) == 3 ? run_in<3>(args) : run_in<2>(args); }
 
 }  // namespace
 

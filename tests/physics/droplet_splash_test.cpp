@@ -9,7 +9,7 @@ using namespace smps;
 
 TEST(DropletSplash, SmpsRunsToTheEndWithoutClustering) {
   double closest = 1e9;
-  physics::StepCheck check = [&](const Simulation<2>& sim) { closest = std::min(closest, sim.min_pair_distance()); };
+  physics::StepCheck<2> check = [&](const Simulation<2>& sim) { closest = std::min(closest, sim.min_pair_distance()); };
   const auto r = physics::run_scene("droplet_splash.pbtxt", {"numerics.method=SMPS"}, check);
   ASSERT_EQ(r.summary.status, RunStatus::Completed) << r.summary.reason;
   // Volume: particles are neither created nor destroyed.

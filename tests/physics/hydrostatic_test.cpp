@@ -25,7 +25,7 @@ double centroid_height(const ParticleSet<2>& ps) {
 
 void check_tank(const char* method) {
   bool through_wall = false;
-  physics::StepCheck check = [&](const Simulation<2>& sim) {
+  physics::StepCheck<2> check = [&](const Simulation<2>& sim) {
     const auto& ps = sim.particles();
     for (std::size_t i = 0; i < ps.size(); ++i)
       if (ps.kind[i] == ParticleKind::Fluid &&

@@ -12,11 +12,12 @@
 
 namespace smps::physics {
 
+template <int Dim = 2>
 struct SceneResult {
   RunSummary summary;
   std::vector<std::string> names;
   std::vector<std::vector<double>> rows;
-  ParticleSet<2> initial, final_state;
+  ParticleSet<Dim> initial, final_state;
 
   std::vector<double> column(const std::string& name) const {
     std::size_t c = 0;
@@ -29,26 +30,28 @@ struct SceneResult {
 };
 
 // Observer hook for per-step checks.
-using StepCheck = std::function<void(const Simulation<2>&)>;
+template <int Dim = 2>
+using StepCheck = std::function<void(const Simulation<Dim>&)>;
 
-inline SceneResult run_scene(const std::string& scene, std::vector<std::string> overrides,
-                             const StepCheck& check = {}) {
+template <int Dim = 2>
+SceneResult<Dim> run_scene(const std::string& scene, std::vector<std::string> overrides,
+                           const StepCheck<Dim>& check = {}) {
   overrides.push_back("output.frame_format=NONE");
   const SceneSetup setup = load_scene_file(std::string(SMPS_SOURCE_DIR) + "/scenes/" + scene, overrides);
-  Simulation<2> sim(setup);
-  Run<2> run(sim);
-  struct Recorder : RunObserver<2> {
-    SceneResult* result;
-    const StepCheck* check;
-    void on_output(const Simulation<2>&, const OutputEvent& e) override {
+  Simulation<Dim> sim(setup);
+  Run<Dim> run(sim);
+  struct Recorder : RunObserver<Dim> {
+    SceneResult<Dim>* result;
+    const StepCheck<Dim>* check;
+    void on_output(const Simulation<Dim>&, const OutputEvent& e) override {
       result->names = *e.names;
       result->rows.push_back(*e.values);
     }
-    void on_step(const Simulation<2>& s, const StepReport&) override {
+    void on_step(const Simulation<Dim>& s, const StepReport&) override {
       if (*check) (*check)(s);
     }
   } recorder;
-  SceneResult result;
+  SceneResult<Dim> result;
   recorder.result = &result;
   recorder.check = &check;
   result.initial = sim.particles();

@@ -89,6 +89,18 @@ def test_stopped_and_resumed_is_the_straight_run(tmp_path, method, moving):
     assert_same_folders(straight, resumed)
 
 
+def test_a_3d_run_resumes_bit_for_bit_too(tmp_path):
+    """The 3D tank (coarsened to 1,000 particles) through the same checkpoint path."""
+    scene = os.path.join(os.path.dirname(__file__), "..", "..", "scenes", "hydrostatic_3d.pbtxt")
+    sets = ["--set", "spacing=0.02", "--set", "output.end_time=0.02", "--set", "output.output_interval=0.01"]
+    straight, resumed = tmp_path / "straight", tmp_path / "resumed"
+    assert smps_run(scene, *sets, "--out", straight, "--quiet").returncode == 0
+    assert smps_run(scene, *sets, "--out", resumed, "--stop-at-step", 8, "--quiet").returncode == 130
+    again = smps_run("--resume", resumed, "--quiet")
+    assert again.returncode == 0, again.stderr
+    assert_same_folders(straight, resumed)
+
+
 def test_csv_frames_continue_too(tmp_path):
     scene = piston_scene(tmp_path, "SMPS", True, frame_format="CSV")
     straight, resumed = tmp_path / "straight", tmp_path / "resumed"

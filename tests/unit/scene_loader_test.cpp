@@ -345,8 +345,8 @@ TEST(Validate, MessagesNameTheFieldAndTheValue) {
   t.numerics.courant = 1.5;
   EXPECT_EQ(first(t), "numerics.courant: must be in (0, 1], got 1.5");
   t = s;
-  t.dimension = 3;
-  EXPECT_EQ(first(t), "dimension: dimension 3 is not supported yet");
+  t.dimension = 4;
+  EXPECT_EQ(first(t), "dimension: must be 2 or 3, got 4");
   t = s;
   t.spacing = 0;
   EXPECT_EQ(first(t), "spacing: must be > 0, got 0");

@@ -215,8 +215,10 @@ void check_output(Problems& p, const SceneSetup& s) {
         break;
       case DiagnosticKind::PressureProfileError:
         p.positive(at + ".level", g.level);
-        if (s.gravity[1] == 0.0)
-          p.add(at + ".kind", "PRESSURE_PROFILE_ERROR needs gravity along y");
+        // The vertical is the last axis: y in 2D, z in 3D.
+        if (s.gravity[static_cast<std::size_t>(s.dimension - 1)] == 0.0)
+          p.add(at + ".kind", s.dimension == 3 ? "PRESSURE_PROFILE_ERROR needs gravity along z"
+                                               : "PRESSURE_PROFILE_ERROR needs gravity along y");
         break;
       case DiagnosticKind::PressureProbe: {
         p.vector(at + ".point", g.point);
@@ -235,13 +237,9 @@ void check_output(Problems& p, const SceneSetup& s) {
 
 std::vector<std::string> validate(const SceneSetup& s) {
   Problems p;
-  if (s.dimension == 3) {
-    p.add("dimension", "dimension 3 is not supported yet");
+  if (s.dimension != 2 && s.dimension != 3) {
+    p.add("dimension", "must be 2 or 3, got " + std::to_string(s.dimension));
     return p.take();  // the other checks assume a supported dimension
-  }
-  if (s.dimension != 2) {
-    p.add("dimension", "must be 2, got " + std::to_string(s.dimension));
-    return p.take();
   }
   p.positive("spacing", s.spacing);
   p.vector("gravity", s.gravity);
