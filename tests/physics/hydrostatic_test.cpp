@@ -1,6 +1,8 @@
-// Hydrostatic tank (0.5 m of water at rest in a 0.5 m wide tank): the
-// pressure must follow rho g (H - y), the water must stay at rest, and no
-// particle may pass through a wall.
+// Hydrostatic tanks, 2D (scenes/hydrostatic.pbtxt: 0.5 m of water at rest in
+// a 0.5 m wide tank, l0 = H/40) and 3D (scenes/hydrostatic_3d.pbtxt: 0.2 m in
+// a 0.2 m x 0.2 m tank, l0 = H/15, gravity along -z), through the same
+// dimension-generic code: the pressure must follow rho g (H - height), the
+// water must stay at rest, and no particle may pass through a wall.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,32 +12,29 @@
 using namespace smps;
 
 namespace {
-constexpr double H = 0.5, W = 0.5, l0 = 0.0125;
 
-double centroid_height(const ParticleSet<2>& ps) {
-  double s = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.kind[i] == ParticleKind::Fluid) {
-      s += ps.position[i][1];
-      ++n;
-    }
-  return s / static_cast<double>(n);
-}
+struct Tank {
+  const char* scene;
+  double H, W, l0;
+};
+constexpr Tank kTank2d{"hydrostatic.pbtxt", 0.5, 0.5, 0.0125};
+constexpr Tank kTank3d{"hydrostatic_3d.pbtxt", 0.2, 0.2, 0.2 / 15};
 
-void check_tank(const char* method) {
+template <int Dim>
+void check_tank(const Tank& tank, const char* method) {
   bool through_wall = false;
-  physics::StepCheck<2> check = [&](const Simulation<2>& sim) {
+  physics::StepCheck<Dim> check = [&](const Simulation<Dim>& sim) {
     const auto& ps = sim.particles();
-    for (std::size_t i = 0; i < ps.size(); ++i)
-      if (ps.kind[i] == ParticleKind::Fluid &&
-          (ps.position[i][0] < 0.0 || ps.position[i][0] > W || ps.position[i][1] < 0.0))
-        through_wall = true;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != ParticleKind::Fluid) continue;
+      const auto& x = ps.position[i];
+      for (int d = 0; d + 1 < Dim; ++d)
+        if (x[d] < 0.0 || x[d] > tank.W) through_wall = true;
+      if (x[Dim - 1] < 0.0) through_wall = true;
+    }
   };
-  const auto r = physics::run_scene("hydrostatic.pbtxt",
-                                    {std::string("numerics.method=") + method, "output.end_time=0.5",
-                                     "numerics.solver=PCG"},
-                                    check);
+  const auto r = physics::run_scene<Dim>(
+      tank.scene, {std::string("numerics.method=") + method, "output.end_time=0.5", "numerics.solver=PCG"}, check);
   ASSERT_EQ(r.summary.status, RunStatus::Completed) << r.summary.reason;
 
   // No particle through a wall: fluid centres stay inside the tank's inner box.
@@ -46,27 +45,21 @@ void check_tank(const char* method) {
   // up to one more l0/2; so the profile may be offset by up to rho g l0,
   // i.e. l0/H of rho g H. The test holds the time-mean RMS error (outputs
   // after the first 0.1 s, when the pressure has built up) to that bound.
-  const auto t = r.column("time");
-  const auto rms = r.column("pressure_rms_error");
-  double mean = 0.0;
-  int count = 0;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= 0.1) {
-      mean += rms[k];
-      ++count;
-    }
-  mean /= count;
-  std::printf("%s: time-mean RMS pressure error %.4f of rho g H (bound l0/H = %.4f)\n", method, mean, l0 / H);
-  EXPECT_LT(mean, l0 / H) << method;
+  const double mean = physics::time_mean(r, "pressure_rms_error", 0.1);
+  const double bound = tank.l0 / tank.H;
+  std::printf("%s %dD: time-mean RMS pressure error %.4f of rho g H (bound l0/H = %.4f)\n", method, Dim, mean, bound);
+  EXPECT_LT(mean, bound) << method;
 
   // At rest: a water column that neither moves nor compresses keeps its
   // centroid. The scheme tolerates number-density deviations up to
   // 1 - beta = 3 % before a particle counts as surface; a uniform 3 %
   // compression would lower the centroid by 0.03 H / 2.
-  const double drop = centroid_height(r.initial) - centroid_height(r.final_state);
-  EXPECT_LT(std::abs(drop), 0.03 * H / 2) << method << ": centroid moved " << drop << " m";
+  const double drop = physics::fluid_centroid_height(r.initial) - physics::fluid_centroid_height(r.final_state);
+  EXPECT_LT(std::abs(drop), 0.03 * tank.H / 2) << method << ": centroid moved " << drop << " m";
 }
 }  // namespace
 
-TEST(Hydrostatic, Smps) { check_tank("SMPS"); }
-TEST(Hydrostatic, Mps) { check_tank("MPS"); }
+TEST(Hydrostatic, Smps) { check_tank<2>(kTank2d, "SMPS"); }
+TEST(Hydrostatic, Mps) { check_tank<2>(kTank2d, "MPS"); }
+TEST(Hydrostatic3d, Smps) { check_tank<3>(kTank3d, "SMPS"); }
+TEST(Hydrostatic3d, Mps) { check_tank<3>(kTank3d, "MPS"); }

@@ -61,4 +61,32 @@ SceneResult<Dim> run_scene(const std::string& scene, std::vector<std::string> ov
   return result;
 }
 
+// Mean of a diagnostics column over the outputs at t >= from.
+template <int Dim>
+double time_mean(const SceneResult<Dim>& r, const std::string& column, double from) {
+  const auto t = r.column("time");
+  const auto v = r.column(column);
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < t.size() && k < v.size(); ++k)
+    if (t[k] >= from) {
+      sum += v[k];
+      ++count;
+    }
+  return count > 0 ? sum / count : 0.0;
+}
+
+// Height of the fluid's centroid along the vertical, the last axis.
+template <int Dim>
+double fluid_centroid_height(const ParticleSet<Dim>& ps) {
+  double s = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == ParticleKind::Fluid) {
+      s += ps.position[i][Dim - 1];
+      ++n;
+    }
+  return s / static_cast<double>(n);
+}
+
 }  // namespace smps::physics

@@ -151,3 +151,24 @@ def wait_until(predicate, timeout=10.0, interval=0.05):
             return value
         time.sleep(interval)
     return predicate()
+
+
+def record_with_lcm_logger(service, path, start_run):
+    """Records every channel of `service` with Debian's lcm-logger into `path` while `start_run(client)` starts a
+    run, which is waited for; returns its start reply."""
+    import shutil
+
+    logger_binary = shutil.which("lcm-logger")
+    if logger_binary is None:
+        pytest.fail("lcm-logger not found (Debian package liblcm-bin, installed by scripts/setup)")
+    logger = subprocess.Popen([logger_binary, "-q", "-f", f"--lcm-url={service.url}", str(path)])
+    try:
+        time.sleep(0.5)  # the logger subscribes before the run starts
+        client = service.client(frames=False)
+        reply = start_run(client)
+        client.wait_until_finished(reply.run_id, timeout=60)
+        time.sleep(0.5)  # the last messages reach the logger
+    finally:
+        logger.send_signal(signal.SIGINT)
+        logger.wait(10)
+    return reply

@@ -4,15 +4,13 @@ does with the Java ones, without a display), and says the same as the
 protobuf messages published beside them."""
 
 import shutil
-import signal
-import subprocess
-import time
 import zipfile
 from pathlib import Path
 
 import pytest
 
 import scenes
+from conftest import record_with_lcm_logger
 from smps import EventLog, read_log
 from smps.messages import state_name
 
@@ -20,20 +18,9 @@ smpslcm = pytest.importorskip("smpslcm", reason="lcm-gen Python types are built 
 
 
 def record(service, tmp_path):
-    logger_binary = shutil.which("lcm-logger")
-    if logger_binary is None:
-        pytest.fail("lcm-logger not found (Debian package liblcm-bin, installed by scripts/setup)")
     path = tmp_path / "run.lcm"
-    logger = subprocess.Popen([logger_binary, "-q", "-f", f"--lcm-url={service.url}", str(path)])
-    try:
-        time.sleep(0.5)  # the logger subscribes before the run starts
-        client = service.client(frames=False)
-        reply = client.start(scenes.falling_block(n=6, end_time=0.05), publish={"frames": False})
-        client.wait_until_finished(reply.run_id, timeout=60)
-        time.sleep(0.5)  # the last messages reach the logger
-    finally:
-        logger.send_signal(signal.SIGINT)
-        logger.wait(10)
+    reply = record_with_lcm_logger(service, path, lambda client: client.start(
+        scenes.falling_block(n=6, end_time=0.05), publish={"frames": False}))
     return path, reply.run_id
 
 

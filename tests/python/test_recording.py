@@ -1,14 +1,9 @@
 """A run recorded by Debian's lcm-logger, read back by the client."""
 
-import shutil
-import signal
-import subprocess
-import time
-
 import numpy as np
-import pytest
 
 import scenes
+from conftest import record_with_lcm_logger
 from smps import read_log
 from smps.messages import state_name
 
@@ -16,20 +11,9 @@ G = 9.81
 
 
 def test_lcm_logger_records_a_run_that_the_client_reads_back(service, tmp_path):
-    logger_binary = shutil.which("lcm-logger")
-    if logger_binary is None:
-        pytest.fail("lcm-logger not found (Debian package liblcm-bin, installed by scripts/setup)")
     path = tmp_path / "run.lcm"
-    logger = subprocess.Popen([logger_binary, "-q", "-f", f"--lcm-url={service.url}", str(path)])
-    try:
-        time.sleep(0.5)  # the logger subscribes before the run starts
-        client = service.client(frames=False)
-        reply = client.start(scenes.falling_block(n=6, end_time=0.05), publish={"precision": "FLOAT64"})
-        client.wait_until_finished(reply.run_id, timeout=60)
-        time.sleep(0.5)  # the last messages reach the logger
-    finally:
-        logger.send_signal(signal.SIGINT)
-        logger.wait(10)
+    reply = record_with_lcm_logger(service, path, lambda client: client.start(
+        scenes.falling_block(n=6, end_time=0.05), publish={"precision": "FLOAT64"}))
 
     recording = read_log(str(path))
     assert recording.undecodable == 0
