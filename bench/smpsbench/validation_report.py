@@ -115,6 +115,45 @@ def _compressible_stress(data):
     return L + [v]
 
 
+WALL_PRESSURE_JSON = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "results",
+                                  "wall_pressure.json")
+
+
+def _wall_pressure(docs):
+    """The section from bench/wall_pressure.py's last run, if there is one."""
+    if not os.path.exists(WALL_PRESSURE_JSON):
+        return ["(not run: `bench/wall_pressure.py`)"]
+    import json
+    with open(WALL_PRESSURE_JSON) as fh:
+        w = json.load(fh)
+    from wall_pressure import PEAK_MEDIAN, PLATEAU, PLATEAU_MEDIAN  # noqa: E402 (bench/ is on the path)
+    m = w["meta"]
+    L = [f"`{m['command']}` ({m['date']}, source tree {m['commit']}): `scenes/dam_break_lobovsky.pbtxt` as shipped "
+         "(H = 300 mm, l0 = H/40, collision model on) against `tests/data/dambreak_lobovsky_2014_h300_pressure.csv` "
+         "(Lobovsky, Botia-Vera, Castellana, Mas-Soler and Souto-Iglesias 2014, J. Fluids Struct. 48, 407-434). "
+         "p* = p / (rho g H), t* = t sqrt(g / H); the probe is the Shepard-normalised kernel interpolation of the "
+         "pressure at the sensor's point on the wall (`PRESSURE_PROBE`). Arrival: the first t* with p* > 0.1 at "
+         f"sensor 1 (measured: {f(w['measured_arrival'], '.2f')}). Plateau: mean ± standard deviation of p* at "
+         f"sensor 2 over t* in [{PLATEAU[0]}, {PLATEAU[1]}], where the experiment's median is {PLATEAU_MEDIAN[0]} "
+         f"({PLATEAU_MEDIAN[1]}-{PLATEAU_MEDIAN[2]} over 100 repetitions); the standard deviation is the noise "
+         "around it. Peaks: the experiment's medians (2.5-97.5 %) over 100 repetitions.", "",
+         "| method | status | arrival t* | plateau p* (sensor 2) | peak sensor 1 | peak sensor 2 | peak sensor 3 | "
+         "peak sensor 4 |", "| --- | --- | --- | --- | --- | --- | --- | --- |",
+         "| experiment | | " + f(w["measured_arrival"], ".2f") + f" | {PLATEAU_MEDIAN[0]} "
+         f"({PLATEAU_MEDIAN[1]}-{PLATEAU_MEDIAN[2]}) | " +
+         " | ".join(f"{v[0]} ({v[1]}-{v[2]})" for _k, v in sorted(PEAK_MEDIAN.items())) + " |"]
+    for r in w["runs"]:
+        fg = r["figures"]
+        plateau = (f"{f(fg['plateau_mean'], '.2f')} ± {f(fg['plateau_std'], '.2f')}"
+                   if fg.get("plateau_mean") is not None else "–")
+        peaks = " | ".join(f(fg["peaks"].get(str(k), fg["peaks"].get(k)), ".2f") for k in (1, 2, 3, 4))
+        L.append(f"| {r['method']} | {r['status']} | {f(fg['arrival'], '.2f')} | {plateau} | {peaks} |")
+    img = os.path.join(docs, "img", "wall_pressure.png")
+    if os.path.exists(img):
+        L += ["", f"![wall pressure]({os.path.relpath(img, docs)})"]
+    return L
+
+
 def _sweep_table(data):
     rows = [r for r in data["runs"] if r.get("sweep")]
     if not rows:
@@ -250,6 +289,7 @@ def write(data, docs):
         L.append(f"| {title} | " + " | ".join(_cell(by.get(m)) for m in METHODS) + " |")
     L += ["", "### SMPS against standard MPS", ""] + _verdicts(data)
     L += ["", "## The compressed block: the compressible-stress instability", ""] + _compressible_stress(data)
+    L += ["", "## Wall pressure against Lobovsky et al. 2014", ""] + _wall_pressure(docs)
     L += ["", "## Hydrostatic tank held for 20,000 steps: pressure noise", "",
           f"Pressure error as in the benchmark (RMS over the fluid of |p - ρ g (H - y)| / (ρ g H)); mean and "
           f"standard deviation over the outputs from t = {meta['noise_from']:g} s (after the start-up from p = 0) "
