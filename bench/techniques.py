@@ -1,0 +1,203 @@
+#!/usr/bin/python3
+"""What each technique buys: SMPS as the paper writes it plus one named option at a time, side by side with MPS,
+SMPS and the recommended preset, on the benchmark's error cases and on two runs of survival. Writes
+docs/TECHNIQUES.md and OUT/techniques.json.
+
+  bench/techniques.py                       # about 30 min of one core (two runs side by side)
+  bench/techniques.py --part errors         # only the error table
+  bench/techniques.py --report-only         # rewrite the page from OUT/techniques.json
+
+Errors: the benchmark's own norms (bench/smpsbench/cases.py) at one resolution per case. Survival: the dam break
+as shipped (2 s, L/25) and the hydrostatic tank at H/20 held for 5,000 steps of 1 ms, with the kinetic energy
+against the issue's bound of 1e-4 of rho g H^2 W / 2."""
+
+import argparse
+import concurrent.futures
+import datetime
+import json
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+from smpsbench import cases as cases_mod  # noqa: E402
+from smpsbench import methods as methods_mod  # noqa: E402
+from smpsbench.matrix import result_row  # noqa: E402
+from smpsbench.runner import run_smps  # noqa: E402
+
+BASE = ["numerics.method=SMPS"]
+# One option each on top of SMPS; the names are the scene options (docs/SCENES.md).
+TECHNIQUES = {
+    "+mixed": BASE + ["numerics.ppe_source=MIXED_DIVERGENCE", "numerics.mixed_source_gamma=0.05"],
+    "+mixed-corrected": BASE + ["numerics.ppe_source=MIXED_CORRECTED", "numerics.mixed_source_gamma=0.05"],
+    "+ECS": BASE + ["numerics.ppe_source=ERROR_COMPENSATING"],
+    "+compressibility": BASE + ["numerics.compressibility=1e-7"],
+    "+eigenvalue-surface": BASE + ["numerics.surface_rule=EIGENVALUE_SCAN"],
+    "+distribution-surface": BASE + ["numerics.surface_rule=DISTRIBUTION"],
+    "+density-and-distribution": BASE + ["numerics.surface_rule=DENSITY_AND_DISTRIBUTION"],
+    "+surface-extrapolated": BASE + ["numerics.surface_pressure=SURFACE_EXTRAPOLATED"],
+    "+surface-hydrostatic": BASE + ["numerics.surface_pressure=SURFACE_HYDROSTATIC"],
+    "+wall-dummies": BASE + ["numerics.wall_pressure=WALL_SOLVED_HYDROSTATIC_DUMMIES"],
+    "+wall-hydrostatic": BASE + ["numerics.wall_pressure=WALL_HYDROSTATIC"],
+    "+wall-wet": BASE + ["numerics.wall_pressure=WALL_SOLVED_WET"],
+    "+shifting": BASE + ["numerics.shifting=SHIFTING_FICKIAN"],
+    "+shifting-10": BASE + ["numerics.shifting=SHIFTING_FICKIAN", "numerics.shifting_coefficient=10"],
+    "+collision": BASE + ["numerics.collision=true"],
+    "+own-reference": BASE + ["numerics.gradient_reference=REFERENCE_OWN"],
+}
+PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
+COLUMNS = PRESETS + list(TECHNIQUES)
+
+# (case, spacing) of the error table: the benchmark's finest resolution, or the next where the finest takes minutes.
+ERROR_RUNS = [("elliptic_drop", 0.025), ("hydrostatic", 0.0125), ("dam_break", cases_mod.DAM_L / 20),
+              ("droplet_impact", cases_mod.PAPER_D0 / 30)]
+
+HYDRO_H, HYDRO_W, RHO, G = 0.5, 0.5, 1000.0, 9.81
+KE_BOUND = 1e-4 * 0.5 * RHO * G * HYDRO_H**2 * HYDRO_W  # J per metre: the issue's bound for the tank at rest
+SURVIVAL = {
+    "dam break, 2 s (scene as shipped, L/25)": ("dam_break.pbtxt", ["output.frame_format=NONE"]),
+    "tank H/20, 5,000 steps of 1 ms": ("hydrostatic.pbtxt", ["spacing=0.025", "numerics.max_dt=0.001",
+                                                            "output.end_time=5", "output.output_interval=0.05",
+                                                            "output.frame_format=NONE"]),
+}
+
+
+def overrides_of(column):
+    return methods_mod.METHODS[column] if column in methods_mod.METHODS else TECHNIQUES[column]
+
+
+def error_run(binary, out, case_name, spacing, column):
+    case = cases_mod.CASES[case_name]
+    run_dir = os.path.join(out, "runs", case_name, f"{column}_{case.label(spacing).replace('/', '')}")
+    result = run_smps(binary, case.scene, run_dir, case.settings(spacing) + overrides_of(column) +
+                      ["numerics.solver=PCG"], threads=1, timeout=3600)
+    row = result_row(case, column, "PCG", spacing, result)
+    return {"case": case_name, "resolution": case.label(spacing), "column": column, "status": row["status"],
+            "error": row.get("error"), "wall_seconds": row.get("wall_seconds")}
+
+
+def survival_run(binary, out, title, column):
+    scene, sets = SURVIVAL[title]
+    name = "dam" if scene.startswith("dam") else "tank"
+    run_dir = os.path.join(out, "runs", "survival", f"{name}_{column}")
+    result = run_smps(binary, os.path.join(REPO, "scenes", scene), run_dir, sets + overrides_of(column),
+                      threads=1, timeout=3600)
+    ke = [k for k in result.column("kinetic_energy") if math.isfinite(k)]
+    p = result.column("pressure_rms_error")
+    late = [x for x in p[len(p) // 2:] if math.isfinite(x)]
+    rj = result.run_json or {}
+    return {"case": title, "column": column, "status": result.status, "reason": result.reason,
+            "sim_time": rj.get("sim_time"), "removed": (rj.get("particles") or {}).get("removed"),
+            "ke_max": max(ke) if ke else None, "p_rms_late": sum(late) / len(late) if late else None}
+
+
+def run_all(binary, out, part):
+    jobs = []
+    if part in ("all", "errors"):
+        jobs += [("error", c, s, col) for c, s in ERROR_RUNS for col in COLUMNS]
+    if part in ("all", "survival"):
+        jobs += [("survival", t, None, col) for t in SURVIVAL for col in COLUMNS]
+    rows = []
+    # Two runs side by side on the two cores: errors and survival, not timings, are compared here.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        futures = [pool.submit(error_run if kind == "error" else survival_run, binary, out,
+                               *((c, s, col) if kind == "error" else (c, col)))
+                   for kind, c, s, col in jobs]
+        for k, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            row = f.result()
+            row["kind"] = "error" if "resolution" in row else "survival"
+            rows.append(row)
+            print(f"[{k}/{len(jobs)}] {row['case']} {row['column']}: {row['status']} "
+                  f"{row.get('error', row.get('ke_max'))}", file=sys.stderr, flush=True)
+    return rows
+
+
+def fmt(x, spec=".3g"):
+    return format(x, spec) if isinstance(x, (int, float)) and math.isfinite(x) else "–"
+
+
+def write_page(data, path):
+    rows = data["rows"]
+    L = ["# What each technique buys", "",
+         "Generated by `bench/techniques.py`; do not edit by hand: rerun it. Every run below is of the same "
+         "build, in one invocation.", "",
+         f"- command: `{data['meta']['command']}`; date {data['meta']['date']}, source tree {data['meta']['commit']}",
+         "- each `+` column is SMPS as the paper writes it with that one scene option added (the options are in "
+         "docs/SCENES.md; the values are in `bench/techniques.py`); MPS, SMPS and SMPS_PLUS are the presets.",
+         "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
+         "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
+         "## Errors", "",
+         "| column | " + " | ".join(f"{c} {r}" for c, r in
+                                     dict.fromkeys((x["case"], x["resolution"]) for x in rows
+                                                   if x["kind"] == "error")) + " |"]
+    keys = list(dict.fromkeys((x["case"], x["resolution"]) for x in rows if x["kind"] == "error"))
+    L.append("| --- |" + " --- |" * len(keys))
+    by = {(x["case"], x["column"]): x for x in rows if x["kind"] == "error"}
+    for col in COLUMNS:
+        cells = []
+        for case, _res in keys:
+            r, base = by.get((case, col)), by.get((case, "SMPS"))
+            if r is None:
+                cells.append("not run")
+            elif r["status"] != "completed":
+                cells.append(f"{r['status']}")
+            else:
+                ratio = (r["error"] / base["error"]) if base and base.get("error") else None
+                cells.append(f"{fmt(r['error'])} ({fmt(ratio, '.2f')})")
+        L.append(f"| {col} | " + " | ".join(cells) + " |")
+    L += ["", "## Survival", "",
+          f"The tank's kinetic-energy bound is 1e-4 of rho g H² W / 2 = {KE_BOUND:.3g} J per metre (the issue's); "
+          "its pressure error is the time mean over the second half of the run.", ""]
+    titles = list(SURVIVAL)
+    L.append("| column | " + " | ".join(titles) + " |")
+    L.append("| --- |" + " --- |" * len(titles))
+    sv = {(x["case"], x["column"]): x for x in rows if x["kind"] == "survival"}
+    for col in COLUMNS:
+        cells = []
+        for t in titles:
+            r = sv.get((t, col))
+            if r is None:
+                cells.append("not run")
+                continue
+            head = "completed" if r["status"] == "completed" else f"{r['status']} at {fmt(r['sim_time'])} s"
+            if t.startswith("dam"):
+                cells.append(f"{head}, {r['removed']} removed")
+            else:
+                cells.append(f"{head}; KE max {fmt(r['ke_max'])} J/m; p RMS {fmt(r['p_rms_late'], '.2%')}")
+        L.append(f"| {col} | " + " | ".join(cells) + " |")
+    with open(path, "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", default=os.path.join(HERE, "results", "techniques"))
+    p.add_argument("--docs", default=os.path.join(REPO, "docs"))
+    p.add_argument("--binary", default=os.environ.get("SMPS_RUN", os.path.join(REPO, "build", "bin", "smps-run")))
+    p.add_argument("--part", choices=["all", "errors", "survival"], default="all")
+    p.add_argument("--report-only", action="store_true")
+    args = p.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, "techniques.json")
+    if args.report_only:
+        with open(path) as f:
+            data = json.load(f)
+    else:
+        import subprocess
+        commit = subprocess.run(["git", "-C", REPO, "rev-parse", "--short", "HEAD"], capture_output=True,
+                                text=True).stdout.strip()
+        rows = run_all(args.binary, args.out, args.part)
+        data = {"meta": {"command": " ".join(["bench/techniques.py"] + sys.argv[1:]),
+                         "date": datetime.datetime.now().isoformat(timespec="seconds"), "commit": commit},
+                "rows": rows}
+        with open(path, "w") as f:
+            json.dump(data, f, indent=1)
+    write_page(data, os.path.join(args.docs, "TECHNIQUES.md"))
+    print(f"{path}; {os.path.join(args.docs, 'TECHNIQUES.md')}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
