@@ -63,3 +63,4 @@ TEST(Hydrostatic, Smps) { check_tank<2>(kTank2d, "SMPS"); }
 TEST(Hydrostatic, Mps) { check_tank<2>(kTank2d, "MPS"); }
 TEST(Hydrostatic3d, Smps) { check_tank<3>(kTank3d, "SMPS"); }
 TEST(Hydrostatic3d, Mps) { check_tank<3>(kTank3d, "MPS"); }
+TEST(Hydrostatic3d, SmpsPlus) { check_tank<3>(kTank3d, "SMPS_PLUS"); }
