@@ -302,16 +302,7 @@ class Client:
             start.scene_text = path.read_text()
             start.scene_name = os.fspath(scene)
         start.overrides.extend(overrides)
-        start.lockstep = lockstep
-        start.replace = replace
-        options = make_publish_options(publish)
-        if options is not None:
-            start.publish.CopyFrom(options)
-        if record_dir is not None:
-            start.record_dir = os.fspath(record_dir)
-        reply = self.request(command, timeout)
-        self.run_id = reply.run_id
-        return reply
+        return self._begin_run(command, start, lockstep, replace, publish, record_dir, timeout)
 
     def pause(self, timeout: Optional[float] = None, run_id: Optional[str] = None) -> Reply:
         command = Command()
@@ -409,13 +400,17 @@ class Client:
         command = Command()
         restore = command.restore_checkpoint
         restore.dir = os.fspath(dir)
-        restore.lockstep = lockstep
-        restore.replace = replace
+        return self._begin_run(command, restore, lockstep, replace, publish, record_dir, timeout)
+
+    def _begin_run(self, command, action, lockstep, replace, publish, record_dir, timeout) -> Reply:
+        """What a start and a restore share: the run's options, and this client taking the new run."""
+        action.lockstep = lockstep
+        action.replace = replace
         options = make_publish_options(publish)
         if options is not None:
-            restore.publish.CopyFrom(options)
+            action.publish.CopyFrom(options)
         if record_dir is not None:
-            restore.record_dir = os.fspath(record_dir)
+            action.record_dir = os.fspath(record_dir)
         reply = self.request(command, timeout)
         self.run_id = reply.run_id
         return reply
