@@ -170,28 +170,26 @@ def snapshot(folder):
         "run.json": (folder / "run.json").read_bytes()}
 
 
-def test_a_truncated_checkpoint_is_refused_and_nothing_changes(stopped_run):
+def _truncate(data):
+    return data[: len(data) // 2], "truncated: {} bytes, the header announces {}".format(len(data) // 2, len(data))
+
+
+def _flip_a_bit(data):
+    damaged = bytearray(data)
+    damaged[len(data) // 3] ^= 0x10
+    return bytes(damaged), "damaged: the payload's CRC-32 is"
+
+
+@pytest.mark.parametrize("damage", [_truncate, _flip_a_bit], ids=["truncated", "flipped"])
+def test_a_damaged_checkpoint_is_refused_and_nothing_changes(stopped_run, damage):
     _scene, out = stopped_run
     checkpoint = out / "checkpoint.smps"
-    data = checkpoint.read_bytes()
-    checkpoint.write_bytes(data[: len(data) // 2])
+    data, expected = damage(checkpoint.read_bytes())
+    checkpoint.write_bytes(data)
     before = snapshot(out)
     refused = smps_run("--resume", out)
     assert refused.returncode == 2
-    assert f"{checkpoint}: truncated: {len(data) // 2} bytes, the header announces {len(data)}" in refused.stderr
-    assert snapshot(out) == before
-
-
-def test_a_flipped_bit_is_refused(stopped_run):
-    _scene, out = stopped_run
-    checkpoint = out / "checkpoint.smps"
-    data = bytearray(checkpoint.read_bytes())
-    data[len(data) // 3] ^= 0x10
-    checkpoint.write_bytes(bytes(data))
-    before = snapshot(out)
-    refused = smps_run("--resume", out)
-    assert refused.returncode == 2
-    assert f"{checkpoint}: damaged: the payload's CRC-32 is" in refused.stderr
+    assert f"{checkpoint}: {expected}" in refused.stderr
     assert snapshot(out) == before
 
 
