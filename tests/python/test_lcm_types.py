@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 import scenes
-from conftest import record_with_lcm_logger
+from conftest import binary, record_with_lcm_logger
 from smps import EventLog, read_log
 from smps.messages import state_name
 
@@ -63,11 +63,10 @@ def test_a_recording_decodes_with_the_lcm_gen_types_and_matches_the_protobuf(ser
 
 
 def test_the_java_types_for_lcm_spy_are_built():
-    jar = Path(__file__).resolve().parents[2] / "build" / "share" / "java" / "smps-lcm-types.jar"
     if shutil.which("javac") is None:
-        pytest.skip("no JDK: scripts/setup installs default-jdk-headless")
-    if not jar.exists():
-        pytest.skip(f"{jar} not built (a build folder other than build/)")
+        pytest.fail("no JDK, so no jar for lcm-spy: scripts/setup installs default-jdk-headless")
+    jar = Path(binary("smps-run")).parent.parent / "share" / "java" / "smps-lcm-types.jar"
+    assert jar.exists(), f"{jar} not built"
     names = set(zipfile.ZipFile(jar).namelist())
     for t in ("status_t", "diagnostics_t", "log_t"):
         assert f"smpslcm/{t}.class" in names

@@ -112,22 +112,32 @@ def test_csv_frames_continue_too(tmp_path):
     assert_same_folders(straight, resumed)
 
 
+# The runs that a signal or a kill interrupts last 1 s of simulated time (about 2 s of wall time), far
+# longer than the interruption takes to arrive, so that it always lands mid-run; the piston stays put (moving
+# at 0.3 m/s for 1 s it would reach the tank wall; moving pistons are resumed in the tests above).
+LONG_RUN = 1.0
+
+
+def start_in_background(scene, out, *extra):
+    return subprocess.Popen([binary("smps-run"), "--threads", "1", scene, "--out", str(out), *map(str, extra)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def wait_for(predicate, timeout=120):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and not predicate():
+        time.sleep(0.01)
+
+
 def test_sigterm_leaves_a_checkpoint_to_resume_from(tmp_path):
-    scene = piston_scene(tmp_path, "SMPS", True, end_time=0.3)
+    scene = piston_scene(tmp_path, "SMPS", False, end_time=LONG_RUN)
     straight, resumed = tmp_path / "straight", tmp_path / "resumed"
     assert smps_run(scene, "--out", straight, "--quiet").returncode == 0
-    process = subprocess.Popen([binary("smps-run"), "--threads", "1", scene, "--out", str(resumed)],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = start_in_background(scene, resumed)
     diagnostics = resumed / "diagnostics.csv"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        if diagnostics.exists() and len(diagnostics.read_text().splitlines()) >= 6:
-            break
-        time.sleep(0.02)
+    wait_for(lambda: diagnostics.exists() and len(diagnostics.read_text().splitlines()) >= 6)
     process.send_signal(signal.SIGTERM)
     _out, err = process.communicate(timeout=60)
-    if process.returncode == 0:
-        pytest.skip("the run finished before the signal reached it")
     assert process.returncode == 130, err
     assert "checkpoint at step" in err
     again = smps_run("--resume", resumed, "--quiet")
@@ -137,20 +147,16 @@ def test_sigterm_leaves_a_checkpoint_to_resume_from(tmp_path):
 
 def test_killed_run_resumes_from_its_last_periodic_checkpoint(tmp_path):
     """Frames and rows written after the checkpoint are cut and written again."""
-    scene = piston_scene(tmp_path, "MPS", True, end_time=0.3)
+    scene = piston_scene(tmp_path, "MPS", False, end_time=LONG_RUN)
     straight, resumed = tmp_path / "straight", tmp_path / "resumed"
     assert smps_run(scene, "--out", straight, "--quiet").returncode == 0
-    process = subprocess.Popen([binary("smps-run"), "--threads", "1", scene, "--out", str(resumed),
-                                "--checkpoint-every", "25"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process = start_in_background(scene, resumed, "--checkpoint-every", 25)
     checkpoint = resumed / "checkpoint.smps"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and not checkpoint.exists():
-        time.sleep(0.01)
+    wait_for(checkpoint.exists)
     time.sleep(0.3)  # past the checkpoint: frames and rows it does not cover
     process.kill()   # no handler runs: a crash
     process.communicate(timeout=60)
-    if process.returncode == 0:
-        pytest.skip("the run finished before it was killed")
+    assert process.returncode == -signal.SIGKILL, "the run ended before it was killed"
     assert checkpoint.exists()
     again = smps_run("--resume", resumed, "--quiet")
     assert again.returncode == 0, again.stderr

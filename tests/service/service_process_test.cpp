@@ -71,16 +71,7 @@ class ServiceProcess {
   // Sends `signal` and returns the exit status (-1 if it did not exit in time).
   int terminate(int signal, std::chrono::seconds timeout = 20s) {
     kill(pid_, signal);
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < end) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(20ms);
-    }
-    return -1;
+    return wait_exit(timeout);
   }
   bool alive() { return waitpid(pid_, nullptr, WNOHANG) == 0; }
   // Waits for the process to exit by itself; its exit status, or -1.
