@@ -248,20 +248,29 @@ void save_checkpoint(const std::filesystem::path& out, const smps::Simulation<Di
   }
 }
 
+// What the run starts from, read once: the scene (when not resuming) or the
+// checkpoint's bytes, whichever decides the dimension.
+struct Input {
+  std::optional<smps::LoadedScene> scene;
+  std::string checkpoint_bytes;
+  int dimension = 2;
+};
+
 // The run, in the scene's (or the checkpoint's) dimension.
 template <int Dim>
-int run_in(const Arguments& args) {
+int run_in(const Arguments& args, Input input) {
   smps::LoadedScene scene;
   std::optional<smps::Checkpoint<Dim>> checkpoint;
   std::string source = args.scene;
   if (args.resume) {
     const std::filesystem::path file = *args.resume / smps::kCheckpointFileName;
     try {
-      checkpoint = smps::read_checkpoint<Dim>(file);
+      checkpoint = smps::decode_checkpoint<Dim>(input.checkpoint_bytes, file.string());
     } catch (const smps::CheckpointError& e) {
       spdlog::error("cannot resume: {}", e.what());
       return kExitBadInput;
     }
+    input.checkpoint_bytes.clear();
     if (args.stop_at_step > 0 && args.stop_at_step <= checkpoint->simulation.steps) {
       spdlog::error("--stop-at-step {}: {} is at step {} already", args.stop_at_step, file.string(),
                     checkpoint->simulation.steps);
@@ -270,7 +279,9 @@ int run_in(const Arguments& args) {
     if (args.scene.empty()) source = file.string();
   }
   try {
-    if (args.scene.empty()) {
+    if (input.scene) {
+      scene = std::move(*input.scene);
+    } else if (args.scene.empty()) {
       scene.message = smps::parse_scene_text(checkpoint->scene_text, source);
       scene.setup = smps::to_setup(scene.message, source);
     } else {
@@ -412,23 +423,31 @@ int run_in(const Arguments& args) {
   return kExitFailed;
 }
 
-// 2 or 3: the checkpoint's dimension when resuming, else the scene's. Any
-// error here is reported by run_in, which reads them again; 2 stands in.
-int dimension_of(const Arguments& args) {
-  try {
-    if (args.resume) {
-      const std::filesystem::path file = *args.resume / smps::kCheckpointFileName;
-      const int d = smps::read_checkpoint_info(smps::read_checkpoint_bytes(file), file.string()).dimension;
-      if (!args.scene.empty()) return smps::load_scene(args.scene, args.overrides).setup.dimension;
-      return d;
+// Reads the scene or the checkpoint once and runs in its dimension: the
+// checkpoint's when resuming (a scene given with --resume must match it),
+// else the scene's.
+int run_scene(const Arguments& args) {
+  Input input;
+  if (args.resume) {
+    const std::filesystem::path file = *args.resume / smps::kCheckpointFileName;
+    try {
+      input.checkpoint_bytes = smps::read_checkpoint_bytes(file);
+      input.dimension = smps::read_checkpoint_info(input.checkpoint_bytes, file.string()).dimension;
+    } catch (const smps::CheckpointError& e) {
+      spdlog::error("cannot resume: {}", e.what());
+      return kExitBadInput;
     }
-    return smps::load_scene(args.scene, args.overrides).setup.dimension;
-  } catch (const std::exception&) {
-    return 2;
+  } else {
+    try {
+      input.scene = smps::load_scene(args.scene, args.overrides);
+    } catch (const smps::SceneError& e) {
+      log_lines(spdlog::level::err, e.what());
+      return kExitBadInput;
+    }
+    input.dimension = input.scene->setup.dimension;
   }
+  return input.dimension == 3 ? run_in<3>(args, std::move(input)) : run_in<2>(args, std::move(input));
 }
-
-int run_scene(const Arguments& args) { return dimension_of(args) == 3 ? run_in<3>(args) : run_in<2>(args); }
 
 }  // namespace
 
