@@ -17,8 +17,7 @@ void CorrectedMixedSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector
   const auto& nk = *in.start_density;
 #pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
-    double dev = (nk[i] - n0_) / n0_;
-    if (compression_only_) dev = std::max(0.0, dev);
+    const double dev = std::max(0.0, (nk[i] - n0_) / n0_);
     source[i] = -rho / dt * divergence_[i] + gamma_ * rho / (dt * dt) * dev;
   }
 }
