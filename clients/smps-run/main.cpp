@@ -212,6 +212,10 @@ std::string hex(std::uint64_t v) {
 
 using Clock = std::chrono::steady_clock;
 
+std::filesystem::path partial_checkpoint(const std::filesystem::path& out) {
+  return smps::checkpoint_temporary(out / smps::kCheckpointFileName);
+}
+
 // When the next checkpoint falls due: at multiples of N steps (so that a
 // resumed run checkpoints at the same steps) and every S seconds of wall
 // time.
@@ -305,6 +309,11 @@ int run_in(const Arguments& args, Input input) {
   const std::filesystem::path out =
       args.resume ? *args.resume : args.out ? *args.out : std::filesystem::path("out") / setup.name;
 
+  if (checkpoint) {
+    std::error_code ignored;
+    if (std::filesystem::remove(partial_checkpoint(out), ignored))
+      spdlog::info("removed {}, a checkpoint the stopped run did not finish writing", partial_checkpoint(out).string());
+  }
   spdlog::info("scene {} ({}), method {}, l0 = {} m, end time {} s", setup.name, source,
                smps::to_string(setup.numerics.method), setup.spacing, setup.output.end_time);
   if (checkpoint && checkpoint->threads != omp_get_max_threads())
@@ -404,6 +413,7 @@ int run_in(const Arguments& args, Input input) {
       // Nothing is left to resume.
       std::error_code ignored;
       std::filesystem::remove(out / smps::kCheckpointFileName, ignored);
+      std::filesystem::remove(partial_checkpoint(out), ignored);
       spdlog::info("completed: {} steps to t = {} s in {:.2f} s ({:.3g} s per particle-step, PPE {:.0f}%)", s.steps,
                    s.sim_time, s.wall_seconds, s.seconds_per_particle_step(),
                    s.wall_seconds > 0 ? 100.0 * s.ppe_seconds / s.wall_seconds : 0.0);

@@ -163,6 +163,19 @@ def test_killed_run_resumes_from_its_last_periodic_checkpoint(tmp_path):
     assert_same_folders(straight, resumed)
 
 
+def test_a_checkpoint_left_half_written_is_cleared_on_resume(tmp_path):
+    """A run killed while writing a checkpoint leaves its temporary beside the previous, whole one."""
+    scene = piston_scene(tmp_path, "SMPS", True)
+    straight, resumed = tmp_path / "straight", tmp_path / "resumed"
+    assert smps_run(scene, "--out", straight, "--quiet").returncode == 0
+    assert smps_run(scene, "--out", resumed, "--stop-at-step", 17, "--quiet").returncode == 130
+    (resumed / "checkpoint.smps.tmp").write_bytes(b"SMPSCKPT, cut short")
+    again = smps_run("--resume", resumed)
+    assert again.returncode == 0, again.stderr
+    assert "did not finish writing" in again.stderr
+    assert_same_folders(straight, resumed)
+
+
 @pytest.fixture
 def stopped_run(tmp_path):
     scene = piston_scene(tmp_path, "SMPS", False)

@@ -339,8 +339,7 @@ std::string encode_checkpoint(const Checkpoint<Dim>& c) {
 template <int Dim>
 std::uint64_t write_checkpoint(const std::filesystem::path& file, const Checkpoint<Dim>& c) {
   const std::string bytes = encode_checkpoint(c);
-  std::filesystem::path temporary = file;
-  temporary += ".tmp";
+  const std::filesystem::path temporary = checkpoint_temporary(file);
   auto fail = [&](const char* what) -> std::runtime_error {
     return std::runtime_error("cannot write " + file.string() + ": " + what + ": " + std::strerror(errno));
   };
@@ -433,6 +432,12 @@ Checkpoint<Dim> decode_checkpoint(std::string_view b, const std::string& name) {
   if (r.get<std::uint32_t>("the end mark") != kEndMark || !r.done()) r.fail("it does not end where its fields do");
   if (c.simulation.steps != info.step) r.fail("the step count differs from the header's");
   return c;
+}
+
+std::filesystem::path checkpoint_temporary(const std::filesystem::path& file) {
+  std::filesystem::path temporary = file;
+  temporary += ".tmp";
+  return temporary;
 }
 
 std::string read_checkpoint_bytes(const std::filesystem::path& file) {

@@ -94,6 +94,9 @@ std::string encode_checkpoint(const Checkpoint<Dim>& checkpoint);
 // Returns the bytes written. Throws std::runtime_error naming the file.
 template <int Dim>
 std::uint64_t write_checkpoint(const std::filesystem::path& file, const Checkpoint<Dim>& checkpoint);
+// The temporary write_checkpoint writes `file` through: a run killed while
+// writing leaves it behind (and `file`, the previous checkpoint, whole).
+std::filesystem::path checkpoint_temporary(const std::filesystem::path& file);
 
 // Checks and reads the header only. `name` names the bytes in errors.
 CheckpointInfo read_checkpoint_info(std::string_view bytes, const std::string& name);
