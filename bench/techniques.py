@@ -46,6 +46,7 @@ TECHNIQUES = {
     "+shifting": BASE + ["numerics.shifting=SHIFTING_FICKIAN"],
     "+shifting-10": BASE + ["numerics.shifting=SHIFTING_FICKIAN", "numerics.shifting_coefficient=10"],
     "+collision": BASE + ["numerics.collision=true"],
+    "+spray-guard": BASE + ["numerics.spray_neighbor_ratio=0.5"],
     "+own-reference": BASE + ["numerics.gradient_reference=REFERENCE_OWN"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]

@@ -4,7 +4,7 @@
 METHODS = {
     "MPS": ["numerics.method=MPS"],
     "SMPS": ["numerics.method=SMPS"],
-    # The recommended preset: SMPS + the mixed source (gamma 0.05) + the collision model.
+    # The recommended preset: SMPS + the mixed source (gamma 0.05) + the collision model + the spray guard.
     "SMPS_PLUS": ["numerics.method=SMPS_PLUS"],
     # One half of SMPS each: the modified quintic kernel (h = 1.2 l0) inside
     # the standard MPS gradient, and the symmetric gradient with MPS's kernel.
@@ -20,7 +20,8 @@ DESCRIPTIONS = {
     "MPS": "standard MPS: rational kernel re/r - 1 (re = 2.1 l0), MPS gradient",
     "SMPS": "SMPS: modified quintic kernel (3h = 3.6 l0) and symmetric gradient",
     "SMPS_PLUS": "the recommended preset: SMPS + the mixed PPE source of Tanaka and Masunaga (2010, gamma 0.05) "
-                 "+ the collision model of Koshizuka, Nobe and Oka (1998)",
+                 "+ the collision model of Koshizuka, Nobe and Oka (1998) + the spray guard (a fluid particle with fewer "
+                 "than half the lattice's neighbours is on the free surface: Tanaka and Masunaga 2010's count test)",
     "MPS+kernel": "MPS gradient with the modified quintic kernel (3.6 l0): the kernel half of SMPS",
     "SMPS-gradient": "symmetric gradient with the rational kernel (2.1 l0): the gradient half of SMPS",
     "SMPS-own-ref": "SMPS with the gradient subtracting p_i rather than the neighbourhood minimum p_i_min "

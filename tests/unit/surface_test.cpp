@@ -65,3 +65,69 @@ TEST(SurfaceDirichlet, ExtrapolatedValueIsHalfASpacingOfHydrostaticHead) {
     EXPECT_NEAR(value[i], expected, 1e-9 * expected) << "at x = " << x;
   }
 }
+
+namespace {
+
+// Fluid particles at the given positions (units of l0 = 1), with their pair
+// cache and number density under the preset's kernels.
+struct Cluster {
+  NumericsConfig num;
+  KernelSet kernels;
+  ParticleSet<2> ps;
+  NeighborList<2> list;
+  PairCache<2> cache;
+  std::vector<double> n;
+
+  Cluster(NumericsConfig numerics, std::initializer_list<Vec<2>> points)
+      : num(numerics), kernels(numerics, 1.0, 2) {
+    for (const Vec<2>& x : points) ps.add(x, Vec<2>::Zero(), ParticleKind::Fluid);
+    list.build(ps.position, ps.kind, kernels.max_radius());
+    cache.update(list, ps.position, &kernels.density, &kernels.laplacian, &kernels.gradient);
+    number_density(list, cache.w_density, n);
+  }
+  std::vector<std::uint8_t> surface() const {
+    std::vector<std::uint8_t> flag;
+    make_surface_detector<2>(num, kernels, 1.0)->detect({list, cache, ps.kind, n}, flag);
+    return flag;
+  }
+};
+
+// Three spray particles as a dam break's splash leaves them: two squeezed to
+// 0.28 l0 by one step's motion, a third 1.6 l0 away.
+const std::initializer_list<Vec<2>> kSqueezedSpray = {Vec<2>(0.0, 0.0), Vec<2>(0.2, 0.19), Vec<2>(-1.45, -0.75)};
+
+}  // namespace
+
+TEST(SprayGuard, TheDensityTestTakesASqueezedSprayPairForInterior) {
+  // The failure the guard is for: w = 2.1/r - 1 at r = 0.28 alone exceeds
+  // beta n0 (n0 = 6.5 on the lattice), so the pair passes as interior.
+  Cluster c(method_preset(Method::Smps), kSqueezedSpray);
+  ASSERT_GT(c.n[0], c.num.surface_beta * c.kernels.ref_density.n0);
+  const auto flag = c.surface();
+  EXPECT_EQ(flag[0], 0);
+  EXPECT_EQ(flag[1], 0);
+}
+
+TEST(SprayGuard, FlagsEverySparseParticle) {
+  NumericsConfig num = method_preset(Method::Smps);
+  num.spray_neighbor_ratio = 0.5;  // fewer than 6 of the lattice's 12 neighbours
+  Cluster c(num, kSqueezedSpray);
+  for (std::uint8_t f : c.surface()) EXPECT_EQ(f, 1);
+}
+
+TEST(SprayGuard, FlagsNothingThatTheRuleLeavesInterior) {
+  // On the tank's lattice every fluid particle has at least 8 of the
+  // lattice's 12 neighbours within the density radius (walls and dummies
+  // count; 8 on the top row), more than half: the guard adds nothing.
+  NumericsConfig guarded = method_preset(Method::Smps);
+  guarded.spray_neighbor_ratio = 0.5;
+  Tank t(guarded);
+  std::vector<double> n;
+  number_density(t.disc.list(), t.disc.pairs().w_density, n);
+  std::vector<std::uint8_t> plain, with_guard;
+  make_surface_detector<2>(method_preset(Method::Smps), t.disc.kernels(), Tank::kSpacing)
+      ->detect({t.disc.list(), t.disc.pairs(), t.ps.kind, n}, plain);
+  make_surface_detector<2>(guarded, t.disc.kernels(), Tank::kSpacing)
+      ->detect({t.disc.list(), t.disc.pairs(), t.ps.kind, n}, with_guard);
+  EXPECT_EQ(plain, with_guard);
+}

@@ -126,10 +126,13 @@ NumericsConfig method_preset(Method method) {
     // volume while the divergence keeps the pressure smooth (it halves the
     // impact-pressure noise of the dam break and the tank's energy), and
     // the collision model for impacts, without which every method here
-    // blows up at the dam break's impact.
+    // blows up at the dam break's impact; and the spray guard, without which
+    // two splash particles squeezed together in one step pass the density
+    // test as interior and are flung out (the 2D Lobovsky dam break).
     n.ppe_source = PpeSource::MixedDivergence;
     n.mixed_source_gamma = 0.05;
     n.collision = true;
+    n.spray_neighbor_ratio = 0.5;
   }
   return n;
 }

@@ -107,6 +107,7 @@ void check_numerics(Problems& p, const NumericsConfig& n) {
   p.open_open("numerics.surface_beta", n.surface_beta, 0.0, 1.0);
   p.open_closed("numerics.surface_neighbor_ratio", n.surface_neighbor_ratio, 0.0, 1.0);
   p.positive("numerics.surface_centroid_offset", n.surface_centroid_offset);
+  p.closed_closed("numerics.spray_neighbor_ratio", n.spray_neighbor_ratio, 0.0, 1.0);
   p.open_open("numerics.collision_distance", n.collision_distance, 0.0, 1.0);
   p.closed_closed("numerics.collision_restitution", n.collision_restitution, 0.0, 1.0);
   p.open_closed("numerics.courant", n.courant, 0.0, 1.0);

@@ -4,12 +4,14 @@
 #include "smps/surface/density_threshold.hpp"
 #include "smps/surface/distribution_surface.hpp"
 #include "smps/surface/eigenvalue_scan.hpp"
+#include "smps/surface/spray_guard.hpp"
 
 namespace smps {
 
+namespace {
+
 template <int Dim>
-std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig& num, const KernelSet& kernels,
-                                                            double l0) {
+std::unique_ptr<SurfaceDetector<Dim>> make_rule(const NumericsConfig& num, const KernelSet& kernels, double l0) {
   const DensityThresholdSurface<Dim> density(num.surface_beta, kernels.ref_density.n0);
   if (num.surface_rule == SurfaceRule::DensityThreshold)
     return std::make_unique<DensityThresholdSurface<Dim>>(density);
@@ -22,6 +24,17 @@ std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig
   c.centroid_offset = num.surface_centroid_offset * l0;
   if (num.surface_rule == SurfaceRule::Distribution) return std::make_unique<DistributionSurface<Dim>>(density, c);
   return std::make_unique<DensityAndDistributionSurface<Dim>>(density, c);
+}
+
+}  // namespace
+
+template <int Dim>
+std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig& num, const KernelSet& kernels,
+                                                            double l0) {
+  std::unique_ptr<SurfaceDetector<Dim>> rule = make_rule<Dim>(num, kernels, l0);
+  if (num.spray_neighbor_ratio <= 0.0) return rule;
+  return std::make_unique<SprayGuardSurface<Dim>>(std::move(rule), num.spray_neighbor_ratio,
+                                                  kernels.ref_density.neighbors, kernels.density.radius());
 }
 
 template std::unique_ptr<SurfaceDetector<2>> make_surface_detector<2>(const NumericsConfig&, const KernelSet&, double);

@@ -73,6 +73,9 @@ struct NumericsConfig {
   double surface_beta = 0.97;
   double surface_neighbor_ratio = 0.85;
   double surface_centroid_offset = 0.2;  // l0
+  // Fluid with fewer neighbours than this fraction of the lattice's is on
+  // the surface whatever the rule says (spray); 0 = off.
+  double spray_neighbor_ratio = 0.0;
   bool clip_negative_pressure = true;
   bool collision = false;
   double collision_distance = 0.5;  // l0

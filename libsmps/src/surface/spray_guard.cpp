@@ -1,0 +1,27 @@
+#include "smps/surface/spray_guard.hpp"
+
+#include "smps/common/parallel.hpp"
+
+namespace smps {
+
+template <int Dim>
+std::size_t SprayGuardSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) {
+  std::size_t surface = rule_->detect(in, flag);
+  const std::size_t np = in.list.size();
+#pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)
+  for (std::size_t i = 0; i < np; ++i) {
+    if (flag[i] || in.kind[i] != ParticleKind::Fluid) continue;
+    int count = 0;
+    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) count += in.pairs.dist[k] < density_radius_;
+    if (count < count_limit_) {
+      flag[i] = 1;
+      ++surface;
+    }
+  }
+  return surface;
+}
+
+template class SprayGuardSurface<2>;
+template class SprayGuardSurface<3>;
+
+}  // namespace smps
