@@ -21,7 +21,16 @@ CASE_TITLES = {
 CASE_NOTES = {
     "elliptic_drop": "The semi-axis is the diagnostic `semi_axis_y`: half the fluid's extent along y plus l0 / 2, so "
                      "a single particle standing off the surface moves it. The product of the two measured semi-axes "
-                     "should stay R² (incompressibility); its drift at the end is listed as `area drift`.",
+                     "should stay R² (incompressibility); its drift at the end is listed as `area drift`. Why it "
+                     "drifts by 20-30 % under every source that holds the number density at n0: without shifting "
+                     "the particles follow the flow almost affinely, into rows a l0 apart along x and R² l0 / a "
+                     "along y, and on that lattice the rational kernel sums to more than n0 (the close pairs along "
+                     "x gain more than the far ones along y lose), so the PPE spreads the particles until n = n0 "
+                     "again, at the cost of area. `bench/deformed_lattice.py` computes it: at t = 0.0076 s the "
+                     "exactly deformed lattice has n = 1.43 n0, and n = n0 at the exact y spacing needs 0.63 l0 "
+                     "along x instead of 0.51 l0, an area of 1.22 R². A divergence-free source, which does not pin "
+                     "n (the mixed-corrected source with gamma = 0, `+divergence-free` in docs/TECHNIQUES.md), "
+                     "keeps the area; docs/TECHNIQUES.md shows what it costs elsewhere.",
     "hydrostatic": "The pressure starts at zero everywhere, so the first outputs carry the start-up; the error is "
                    "averaged over the second half of the run.",
     "dam_break": "The measured fronts start late: in the experiments the gate takes time to lift, which a "
