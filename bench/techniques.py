@@ -29,6 +29,7 @@ from smpsbench.matrix import result_row  # noqa: E402
 from smpsbench.runner import run_smps  # noqa: E402
 
 BASE = ["numerics.method=SMPS"]
+DIVERGENCE_FREE = ["numerics.ppe_source=MIXED_CORRECTED", "numerics.mixed_source_gamma=0"]
 # One option each on top of SMPS; the names are the scene options (docs/SCENES.md).
 TECHNIQUES = {
     "+mixed": BASE + ["numerics.ppe_source=MIXED_DIVERGENCE", "numerics.mixed_source_gamma=0.05"],
@@ -48,6 +49,14 @@ TECHNIQUES = {
     "+collision": BASE + ["numerics.collision=true"],
     "+spray-guard": BASE + ["numerics.spray_neighbor_ratio=0.5"],
     "+own-reference": BASE + ["numerics.gradient_reference=REFERENCE_OWN"],
+    # The mixed-corrected source without its density term: a divergence-free
+    # source (the corrected divergence is exact for a linear velocity on any
+    # distribution), alone, with the distribution surface rule, and on top of
+    # the recommended preset.
+    "+divergence-free": BASE + DIVERGENCE_FREE,
+    "+divergence-free+distribution": BASE + DIVERGENCE_FREE + ["numerics.surface_rule=DISTRIBUTION"],
+    "SMPS_PLUS+divergence-free+distribution": ["numerics.method=SMPS_PLUS"] + DIVERGENCE_FREE
+    + ["numerics.surface_rule=DISTRIBUTION"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
@@ -127,7 +136,9 @@ def write_page(data, path):
          "build, in one invocation.", "",
          f"- command: `{data['meta']['command']}`; date {data['meta']['date']}, source tree {data['meta']['commit']}",
          "- each `+` column is SMPS as the paper writes it with that one scene option added (the options are in "
-         "docs/SCENES.md; the values are in `bench/techniques.py`); MPS, SMPS and SMPS_PLUS are the presets.",
+         "docs/SCENES.md; the values are in `bench/techniques.py`); MPS, SMPS and SMPS_PLUS are the presets; "
+         "`+divergence-free` is the mixed-corrected source with gamma = 0 (a divergence-free source), and "
+         "`SMPS_PLUS+...` columns add the options to the recommended preset instead of to SMPS.",
          "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
          "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
          "## Errors", "",
