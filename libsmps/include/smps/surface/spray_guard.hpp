@@ -6,9 +6,9 @@
 // density test as interior; their PPE rows, anchored only by a distant
 // surface neighbour, then give a pressure of millions of pascals that flings
 // them out at hundreds of metres per second. The count test is that of
-// Tanaka and Masunaga (2010) and Lee et al. (2011), here at a ratio low
-// enough (half the lattice's count) that no interior particle, compressed or
-// strained, is ever flagged by it: only sparse clusters are.
+// Tanaka and Masunaga (2010; density_and_distribution.hpp), here at a ratio
+// low enough (half the lattice's count) that no interior particle,
+// compressed or strained, is flagged by it: only sparse clusters are.
 #include <memory>
 
 #include "smps/surface/surface_detector.hpp"
