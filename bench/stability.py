@@ -135,7 +135,8 @@ def main(argv=None):
             old = json.load(f)
         kept = [r for r in old.get("runs", []) if r.get("case") not in names]
         data["runs"] = kept + rows
-        data["meta"]["merged_into"] = old.get("meta", {})
+        if kept:  # name the earlier run only when rows of it remain
+            data["meta"]["merged_into"] = old.get("meta", {})
     with open(os.path.join(out, "stability.json"), "w") as f:
         json.dump(_clean(data), f, indent=1)
         f.write("\n")
