@@ -479,7 +479,7 @@ def write_benchmarks_md(data, images, path):
           "first list, the first multigrid hierarchy and the first solves from p = 0 are past, and a rare step "
           "that rebuilds the list or the hierarchy does not move a median); each row is the median over "
           "repeated runs. Per-stage columns are µs per particle-step: neighbour search (list rebuilds, reorders), "
-          "operators (pair cache, number density, surface, viscosity, gradient, correction), PPE assembly "
+          "operators (number density, surface, viscosity, gradient, correction), PPE assembly "
           "(source and matrix), PPE solve. `whole run µs` is the run's wall time over all its steps, start-up "
           "and setups included. Peak memory is the process's maximum resident set; B/particle divides it by "
           "all particles, dummies included. Jacobi PCG runs up to 10^5 and CHOLMOD up to 10^4 particles, both on one "
@@ -501,8 +501,9 @@ def write_benchmarks_md(data, images, path):
           "with the same Courant number on sqrt(g H), AMG_PCG, "
           f"{' and '.join(str(t) for t in threads_3d) or 'no'} thread(s). A 3D particle has about 2.7 times "
           "the neighbours of a 2D one within the same radius (32 against 12 on the lattice within 2.1 l0; about "
-          "270 against 50 within SMPS's gradient support of 3.6 l0 and the 0.4 l0 skin), and the pair cache holds "
-          "every pair: that, not the solve, is the 3D memory per particle."]
+          "270 against 50 within SMPS's gradient support of 3.6 l0 and the 0.4 l0 skin), and the neighbour list "
+          "holds every pair (4 B each) and the PPE matrix every pair within the Laplacian's support (12 B each): "
+          "that, not the solve, is the 3D memory per particle."]
     if sc3:
         L += [f"- 3D command: `{sc3['command']}`; {sc3['date']}, source {sc3['commit']}, smps-run built "
               f"{sc3['binary_built']}, {sc3['repeats']} runs per row; {sc3['total_seconds'] / 60:.1f} min; "

@@ -20,7 +20,7 @@ STAGES = [
     ("scene", "scene/", "protobuf text or bus message\n-> SceneSetup, --set overrides"),
     ("setup", "setup/", "SceneSetup, NumericsConfig,\nmethod presets, validate()"),
     ("particles", "particles/", "ParticleSet (flat arrays),\nlattice, field table, count estimate"),
-    ("neighbors", "neighbors/", "cell grid -> Verlet CSR list,\npair cache"),
+    ("neighbors", "neighbors/", "cell grid -> Verlet CSR list,\npair geometry"),
     ("operators", "operators/", "kernels, n, Laplacian, divergence;\ngradient: MPS | symmetric"),
     ("surface", "surface/", "detector: density threshold |\ndensity and distribution; spray"),
     ("pressure", "pressure/", "source: number density | mixed;\nassembly; solver: PCG | CHOLMOD"),

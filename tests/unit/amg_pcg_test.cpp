@@ -34,7 +34,7 @@ struct Problem {
     for (auto& s : source) s = u(rng);
   }
   void assemble(PpeSystem& sys, PpeLayout layout) const {
-    assemble_ppe(b.list, b.cache.w_laplacian, b.ps.kind, surface, source, guess, coef, 0.0, sys, layout, 0);
+    assemble_ppe(b.pairs(), b.laplacian, b.ps.kind, surface, source, guess, coef, 0.0, sys, layout, 0);
   }
   // Pressure per particle (0 on the surface).
   static std::vector<double> pressure(const PpeSystem& sys, const std::vector<std::uint8_t>& surface) {

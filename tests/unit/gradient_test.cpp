@@ -23,12 +23,12 @@ TEST(SymmetricGradient, ExactForLinearFieldsWithOwnPressure) {
     SymmetricGradientOptions opt;
     opt.reference = PressureReference::Own;
     opt.self_value = b.gradient.self_value();
-    const MpsGradient<2> mps(&PairCache<2>::w_density, 1.0, PressureReference::Own);
+    const MpsGradient<2> mps(b.density, 1.0, PressureReference::Own);
     opt.fallback = GradientFallback::Scalar;
-    SymmetricGradient<2> scalar_fallback(opt, mps);
+    SymmetricGradient<2> scalar_fallback(b.gradient, opt, mps);
     opt.fallback = GradientFallback::Mps;
-    SymmetricGradient<2> mps_fallback(opt, mps);
-    const GradientInput<2> in{b.list, b.cache, b.ps.kind, p, b.all};
+    SymmetricGradient<2> mps_fallback(b.gradient, opt, mps);
+    const GradientInput<2> in{b.list, b.pairs(), b.ps.kind, p, b.all};
     std::vector<Vec<2>> grad, other;
     const std::size_t fallbacks = scalar_fallback.evaluate(in, grad);
     EXPECT_EQ(mps_fallback.evaluate(in, other), fallbacks);
@@ -54,11 +54,9 @@ TEST(MpsGradient, ExactOnRegularLatticeInteriorOnly) {
   const double n0 = lattice_reference(rational, 1.0, 2).n0;
   for (double jitter : {0.0, 0.25}) {
     Block b(24, jitter);
-    b.cache.update(b.list, b.ps.position, &rational, nullptr, nullptr);
     const auto p = linear_field(b.ps, g, 10.0);
     std::vector<Vec<2>> grad;
-    MpsGradient<2>(&PairCache<2>::w_density, n0, PressureReference::Own)
-        .evaluate({b.list, b.cache, b.ps.kind, p, b.all}, grad);
+    MpsGradient<2>(rational, n0, PressureReference::Own).evaluate({b.list, b.pairs(), b.ps.kind, p, b.all}, grad);
     double worst = 0.0, sum = 0.0;
     int count = 0;
     for (std::size_t i = 0; i < b.ps.size(); ++i) {

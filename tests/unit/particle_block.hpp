@@ -1,9 +1,9 @@
 #pragma once
 // A square block of fluid particles, optionally jittered, with its neighbour
-// list and pair cache: the fixture of the operator tests.
+// list and pair geometry: the fixture of the operator tests.
 #include <random>
 
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/operators/lattice_reference.hpp"
 #include "smps/particles/particle_set.hpp"
 
@@ -12,7 +12,6 @@ namespace smps::testing {
 struct Block {
   ParticleSet<2> ps;
   NeighborList<2> list;
-  PairCache<2> cache;
   Kernel density{KernelType::Rational, 2.1, 2};
   Kernel gradient{KernelType::ModifiedQuintic, 3.6, 2};
   Kernel laplacian{KernelType::Rational, 3.1, 2};
@@ -25,9 +24,9 @@ struct Block {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) ps.add(Vec<2>(i + u(rng), j + u(rng)), Vec<2>::Zero(), ParticleKind::Fluid);
     list.build(ps.position, ps.kind, 3.6 + 0.1);
-    cache.update(list, ps.position, &density, &laplacian, &gradient);
     all.assign(ps.size(), 1);
   }
+  PairGeometry<2> pairs() const { return {list, ps.position}; }
   bool interior(std::size_t i, int n, double margin) const {
     const auto& x = ps.position[i];
     return x[0] > margin && x[1] > margin && x[0] < n - 1 - margin && x[1] < n - 1 - margin;

@@ -16,7 +16,7 @@ std::vector<double> source_of(PpeSource kind, Tank& t, double dt) {
   num.ppe_source = kind;
   auto source = make_ppe_source<2>(num, t.disc.kernels());
   std::vector<double> n;
-  number_density(t.disc.list(), t.disc.pairs().w_density, n);
+  number_density(t.disc.pairs(), t.disc.kernels().density, n);
   StartState<2> start;
   start.compute(t.ps, t.disc);
   SourceInput<2> in{t.disc.list(), t.disc.pairs(), t.ps.kind, t.ps.velocity, n, Tank::kRho, dt};

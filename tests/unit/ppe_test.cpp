@@ -16,7 +16,7 @@ TEST(Ppe, MatrixIsSymmetricAndSolversAgree) {
   const Kernel& lap = b.laplacian;
   const auto ref = lattice_reference(lap, 1.0, 2);
   std::vector<double> n;
-  number_density(b.list, b.cache.w_density, n);
+  number_density(b.pairs(), b.density, n);
   std::vector<std::uint8_t> surface(b.ps.size(), 0);
   for (std::size_t i = 0; i < b.ps.size(); ++i) surface[i] = !b.interior(i, 30, 0.5);
   std::vector<double> source(b.ps.size()), guess(b.ps.size(), 0.0);
@@ -24,7 +24,7 @@ TEST(Ppe, MatrixIsSymmetricAndSolversAgree) {
   std::uniform_real_distribution<double> u(0.5, 1.5);
   for (auto& s : source) s = u(rng);
   PpeSystem sys;
-  assemble_ppe(b.list, b.cache.w_laplacian, b.ps.kind, surface, source, guess, 4.0 / (ref.lambda * ref.n0), 0.0, sys);
+  assemble_ppe(b.pairs(), b.laplacian, b.ps.kind, surface, source, guess, 4.0 / (ref.lambda * ref.n0), 0.0, sys);
   ASSERT_GT(sys.matrix.rows, 500);
   // Symmetric to the last bit: a_ij and a_ji come from the same |r_ij|.
   EXPECT_TRUE(sys.matrix.is_symmetric(1e-14));

@@ -16,10 +16,10 @@ TEST(EigenvalueScan, FlagsTheTopRowAndNothingInside) {
   num.surface_rule = SurfaceRule::EigenvalueScan;
   Tank t(num);
   std::vector<double> n;
-  number_density(t.disc.list(), t.disc.pairs().w_density, n);
+  number_density(t.disc.pairs(), t.disc.kernels().density, n);
   auto detector = make_surface_detector<2>(num, t.disc.kernels(), Tank::kSpacing);
   std::vector<std::uint8_t> flag;
-  detector->detect({t.disc.list(), t.disc.pairs(), t.ps.kind, n}, flag);
+  detector->detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, flag);
   for (std::size_t i = 0; i < t.ps.size(); ++i) {
     if (t.ps.kind[i] != ParticleKind::Fluid) continue;
     EXPECT_EQ(flag[i] != 0, t.top_row(i)) << "fluid particle at " << t.ps.position[i].transpose();
@@ -35,7 +35,7 @@ TEST(EigenvalueScan, IgnoresTheNumberDensity) {
   std::vector<double> n(t.ps.size(), 10.0 * t.disc.kernels().ref_density.n0);
   EigenvalueScanSurface<2> scan(t.disc.kernels().ref_density.n0, Tank::kSpacing);
   std::vector<std::uint8_t> flag;
-  scan.detect({t.disc.list(), t.disc.pairs(), t.ps.kind, n}, flag);
+  scan.detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, flag);
   std::size_t top = 0, flagged_top = 0;
   for (std::size_t i = 0; i < t.ps.size(); ++i)
     if (t.top_row(i)) {
@@ -56,7 +56,7 @@ TEST(SurfaceDirichlet, ExtrapolatedValueIsHalfASpacingOfHydrostaticHead) {
   for (std::size_t i = 0; i < t.ps.size(); ++i) surface[i] = t.top_row(i);
   auto model = make_surface_dirichlet<2>(num, Tank::kSpacing);
   std::vector<double> value;
-  model->values({t.disc.list(), t.disc.pairs(), t.ps.kind, surface, t.ps.pressure}, value);
+  model->values({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, surface, t.ps.pressure}, value);
   const double expected = 0.5 * Tank::kSpacing * Tank::kRho * Tank::kG;
   for (std::size_t i = 0; i < t.ps.size(); ++i) {
     if (!surface[i]) continue;
@@ -69,25 +69,23 @@ TEST(SurfaceDirichlet, ExtrapolatedValueIsHalfASpacingOfHydrostaticHead) {
 namespace {
 
 // Fluid particles at the given positions (units of l0 = 1), with their pair
-// cache and number density under the preset's kernels.
+// geometry and number density under the preset's kernels.
 struct Cluster {
   NumericsConfig num;
   KernelSet kernels;
   ParticleSet<2> ps;
   NeighborList<2> list;
-  PairCache<2> cache;
   std::vector<double> n;
 
   Cluster(NumericsConfig numerics, std::initializer_list<Vec<2>> points)
       : num(numerics), kernels(numerics, 1.0, 2) {
     for (const Vec<2>& x : points) ps.add(x, Vec<2>::Zero(), ParticleKind::Fluid);
     list.build(ps.position, ps.kind, kernels.max_radius());
-    cache.update(list, ps.position, &kernels.density, &kernels.laplacian, &kernels.gradient);
-    number_density(list, cache.w_density, n);
+    number_density(PairGeometry<2>(list, ps.position), kernels.density, n);
   }
   std::vector<std::uint8_t> surface() const {
     std::vector<std::uint8_t> flag;
-    make_surface_detector<2>(num, kernels, 1.0)->detect({list, cache, ps.kind, n}, flag);
+    make_surface_detector<2>(num, kernels, 1.0)->detect({list, {list, ps.position}, kernels.density, ps.kind, n}, flag);
     return flag;
   }
 };
@@ -123,11 +121,11 @@ TEST(SprayGuard, FlagsNothingThatTheRuleLeavesInterior) {
   guarded.spray_neighbor_ratio = 0.5;
   Tank t(guarded);
   std::vector<double> n;
-  number_density(t.disc.list(), t.disc.pairs().w_density, n);
+  number_density(t.disc.pairs(), t.disc.kernels().density, n);
   std::vector<std::uint8_t> plain, with_guard;
   make_surface_detector<2>(method_preset(Method::Smps), t.disc.kernels(), Tank::kSpacing)
-      ->detect({t.disc.list(), t.disc.pairs(), t.ps.kind, n}, plain);
+      ->detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, plain);
   make_surface_detector<2>(guarded, t.disc.kernels(), Tank::kSpacing)
-      ->detect({t.disc.list(), t.disc.pairs(), t.ps.kind, n}, with_guard);
+      ->detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, with_guard);
   EXPECT_EQ(plain, with_guard);
 }

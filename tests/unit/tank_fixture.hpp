@@ -1,5 +1,5 @@
 #pragma once
-// A small 2D tank of water on its initial lattice, with the pair cache at
+// A small 2D tank of water on its initial lattice, with the pair geometry at
 // those positions and the exact hydrostatic pressure rho g (H - y) on fluid
 // and wall particles: the fixture of the wall, surface and source tests.
 #include "smps/particles/lattice.hpp"
@@ -30,7 +30,7 @@ struct Tank {
     ps = build_particles<2>(setup);
     disc = Discretisation<2>(setup.numerics, kSpacing);
     disc.refresh(ps, 0);
-    disc.update_pairs(ps.position);
+    disc.use_positions(ps.position);
     for (std::size_t i = 0; i < ps.size(); ++i)
       ps.pressure[i] = ps.kind[i] == ParticleKind::Dummy ? 0.0 : exact_pressure(ps.position[i]);
   }

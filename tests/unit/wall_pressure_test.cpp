@@ -70,7 +70,7 @@ TEST(WallPressure, HydrostaticTermsSatisfyThePpeRowsOfWaterAtRest) {
   const auto& kinds = walls.pressure_kinds(t.ps);
   std::vector<std::uint8_t> surface(t.ps.size(), 0);
   for (std::size_t i = 0; i < t.ps.size(); ++i) surface[i] = t.top_row(i);
-  KnownNeighbors<2> known{t.disc.list(), t.disc.pairs(), kinds, surface};
+  KnownNeighbors<2> known{t.disc.pairs(), t.disc.kernels().laplacian, kinds, surface};
   known.dummy_gradient = walls.extrapolation_gradient();
   known.coef = t.disc.kernels().laplacian_coef;
   std::vector<double> b(t.ps.size(), 0.0);
@@ -80,7 +80,8 @@ TEST(WallPressure, HydrostaticTermsSatisfyThePpeRowsOfWaterAtRest) {
   known.surface_value = &surface_value;
   add_known_neighbor_terms(known, b);
   const auto& list = t.disc.list();
-  const auto& w = t.disc.pairs().w_laplacian;
+  const PairGeometry<2> pairs = t.disc.pairs();
+  const Kernel& laplacian = t.disc.kernels().laplacian;
   const double coef = t.disc.kernels().laplacian_coef;
   double worst = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < t.ps.size(); ++i) {
@@ -89,8 +90,9 @@ TEST(WallPressure, HydrostaticTermsSatisfyThePpeRowsOfWaterAtRest) {
     double lhs = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       const std::uint32_t j = list.indices()[k];
-      if (w[k] <= 0.0 || kinds[j] == ParticleKind::Dummy) continue;
-      lhs += coef * w[k] * (t.ps.pressure[i] - t.ps.pressure[j]);
+      const double w = pairs.weight(laplacian, i, k);
+      if (w <= 0.0 || kinds[j] == ParticleKind::Dummy) continue;
+      lhs += coef * w * (t.ps.pressure[i] - t.ps.pressure[j]);
     }
     worst = std::max(worst, std::abs(lhs - b[i]));
     scale = std::max(scale, std::abs(b[i]));

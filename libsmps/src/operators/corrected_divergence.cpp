@@ -7,24 +7,25 @@
 namespace smps {
 
 template <int Dim>
-void divergence_corrected(const NeighborList<Dim>& list, const PairCache<Dim>& cache, const std::vector<double>& w,
+void divergence_corrected(const PairGeometry<Dim>& pairs, const Kernel& kernel,
                           const std::vector<ParticleKind>& kind, const std::vector<Vec<Dim>>& u, double n0,
                           double min_det_ratio, std::vector<double>& div) {
+  const auto& list = pairs.list();
   const std::size_t np = list.size();
   div.assign(np, 0.0);
-  const auto& idx = list.indices();
   const double coef = Dim / n0;
 #pragma omp parallel for schedule(static) if(np >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     if (kind[i] == ParticleKind::Dummy) continue;
     Mat<Dim> C = Mat<Dim>::Zero(), G = Mat<Dim>::Zero();
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      if (w[k] <= 0.0) continue;
-      const double d = cache.dist[k];
-      const Vec<Dim>& r = cache.rij[k];
-      const Vec<Dim> a = (w[k] / (d * d)) * r;
-      C.noalias() += a * r.transpose();
-      G.noalias() += (u[idx[k]] - u[i]) * a.transpose();
+      Pair<Dim> p;
+      if (!pairs.within(kernel, i, k, p)) continue;
+      const double w = kernel.value(p.d);
+      if (w <= 0.0) continue;
+      const Vec<Dim> a = (w / (p.d * p.d)) * p.r;
+      C.noalias() += a * p.r.transpose();
+      G.noalias() += (u[p.j] - u[i]) * a.transpose();
     }
     const double mean = C.trace() / Dim;
     const bool regular = mean > 0.0 && C.determinant() >= min_det_ratio * std::pow(mean, Dim);
@@ -32,10 +33,10 @@ void divergence_corrected(const NeighborList<Dim>& list, const PairCache<Dim>& c
   }
 }
 
-template void divergence_corrected<2>(const NeighborList<2>&, const PairCache<2>&, const std::vector<double>&,
+template void divergence_corrected<2>(const PairGeometry<2>&, const Kernel&,
                                       const std::vector<ParticleKind>&, const std::vector<Vec<2>>&, double, double,
                                       std::vector<double>&);
-template void divergence_corrected<3>(const NeighborList<3>&, const PairCache<3>&, const std::vector<double>&,
+template void divergence_corrected<3>(const PairGeometry<3>&, const Kernel&,
                                       const std::vector<ParticleKind>&, const std::vector<Vec<3>>&, double, double,
                                       std::vector<double>&);
 

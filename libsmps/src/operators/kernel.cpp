@@ -1,5 +1,6 @@
 #include "smps/operators/kernel.hpp"
 
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -31,6 +32,7 @@ double quintic_normalisation(KernelType type, int dim) {
 
 Kernel::Kernel(KernelType type, double radius, int dim) : type_(type), radius_(radius) {
   if (!(radius > 0.0)) throw std::invalid_argument("kernel radius must be positive");
+  outside_squared_ = radius * radius * (1.0 + 4.0 * std::numeric_limits<double>::epsilon());
   if (type == KernelType::Rational) {
     h_ = radius;
     inv_h_ = 1.0 / radius;

@@ -5,27 +5,27 @@
 namespace smps {
 
 template <int Dim>
-void number_density(const NeighborList<Dim>& list, const std::vector<double>& w, std::vector<double>& n) {
+void number_density(const PairGeometry<Dim>& pairs, const Kernel& kernel, std::vector<double>& n) {
+  const auto& list = pairs.list();
   const std::size_t np = list.size();
   n.resize(np);
 #pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
     double s = 0.0;
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) s += w[k];
+    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) s += pairs.weight(kernel, i, k);
     n[i] = s;
   }
 }
 
 template <int Dim>
-void volume_density(const NeighborList<Dim>& list, const std::vector<double>& w, double self_value,
-                    std::vector<double>& n) {
-  number_density(list, w, n);
+void volume_density(const PairGeometry<Dim>& pairs, const Kernel& kernel, double self_value, std::vector<double>& n) {
+  number_density(pairs, kernel, n);
   for (auto& v : n) v += self_value;
 }
 
-template void number_density<2>(const NeighborList<2>&, const std::vector<double>&, std::vector<double>&);
-template void number_density<3>(const NeighborList<3>&, const std::vector<double>&, std::vector<double>&);
-template void volume_density<2>(const NeighborList<2>&, const std::vector<double>&, double, std::vector<double>&);
-template void volume_density<3>(const NeighborList<3>&, const std::vector<double>&, double, std::vector<double>&);
+template void number_density<2>(const PairGeometry<2>&, const Kernel&, std::vector<double>&);
+template void number_density<3>(const PairGeometry<3>&, const Kernel&, std::vector<double>&);
+template void volume_density<2>(const PairGeometry<2>&, const Kernel&, double, std::vector<double>&);
+template void volume_density<3>(const PairGeometry<3>&, const Kernel&, double, std::vector<double>&);
 
 }  // namespace smps

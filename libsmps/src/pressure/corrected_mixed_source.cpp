@@ -9,7 +9,7 @@ namespace smps {
 
 template <int Dim>
 void CorrectedMixedSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector<double>& source) {
-  divergence_corrected(in.list, in.pairs, in.pairs.w_laplacian, in.kind, in.velocity, laplacian_n0_, min_det_ratio_,
+  divergence_corrected(in.pairs, laplacian_, in.kind, in.velocity, laplacian_n0_, min_det_ratio_,
                        divergence_);
   const std::size_t n = in.number_density.size();
   source.resize(n);

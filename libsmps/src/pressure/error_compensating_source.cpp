@@ -9,7 +9,7 @@ namespace smps {
 
 template <int Dim>
 void ErrorCompensatingSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector<double>& source) {
-  divergence_mps(in.list, in.pairs, in.pairs.w_density, in.kind, in.velocity, n0_, divergence_);
+  divergence_mps(in.pairs, kernel_, in.kind, in.velocity, n0_, divergence_);
   const std::size_t n = in.number_density.size();
   source.resize(n);
   const double rho = in.density, dt = in.dt;

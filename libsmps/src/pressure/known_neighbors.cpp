@@ -7,20 +7,21 @@ namespace smps {
 template <int Dim>
 void add_known_neighbor_terms(const KnownNeighbors<Dim>& in, std::vector<double>& b) {
   if (!in.surface_value && !in.dummy_gradient) return;
-  const auto& idx = in.list.indices();
-  const auto& w = in.pairs.w_laplacian;
+  const auto& list = in.pairs.list();
   const std::size_t n = in.kind.size();
 #pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (in.kind[i] == ParticleKind::Dummy || in.surface[i]) continue;
     double extra = 0.0;
-    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
-      if (w[k] <= 0.0) continue;
-      const std::uint32_t j = idx[k];
-      if (in.kind[j] == ParticleKind::Dummy) {
-        if (in.dummy_gradient) extra += w[k] * in.dummy_gradient->dot(in.pairs.rij[k]);
-      } else if (in.surface[j] && in.surface_value) {
-        extra += w[k] * (*in.surface_value)[j];
+    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+      Pair<Dim> p;
+      if (!in.pairs.within(in.laplacian, i, k, p)) continue;
+      const double w = in.laplacian.value(p.d);
+      if (w <= 0.0) continue;
+      if (in.kind[p.j] == ParticleKind::Dummy) {
+        if (in.dummy_gradient) extra += w * in.dummy_gradient->dot(p.r);
+      } else if (in.surface[p.j] && in.surface_value) {
+        extra += w * (*in.surface_value)[p.j];
       }
     }
     b[i] += in.coef * extra;

@@ -14,11 +14,11 @@ DensityAndSurface<Dim>::DensityAndSurface(const NumericsConfig& num, const Kerne
 template <int Dim>
 std::size_t DensityAndSurface<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleKind>& pressure_kinds,
                                           Discretisation<Dim>& disc) {
-  disc.update_pairs(ps.position);
-  const auto& pairs = disc.pairs();
-  number_density(disc.list(), pairs.w_density, ps.number_density);
-  detector_->detect({disc.list(), pairs, ps.kind, ps.number_density}, ps.free_surface);
-  release_isolated_groups(disc.list(), pairs.w_laplacian, pressure_kinds, spray_limit_, ps.free_surface, scratch_);
+  disc.use_positions(ps.position);
+  const PairGeometry<Dim> pairs = disc.pairs();
+  number_density(pairs, disc.kernels().density, ps.number_density);
+  detector_->detect({disc.list(), pairs, disc.kernels().density, ps.kind, ps.number_density}, ps.free_surface);
+  release_isolated_groups(pairs, disc.kernels().laplacian, pressure_kinds, spray_limit_, ps.free_surface, scratch_);
   return static_cast<std::size_t>(std::count(ps.free_surface.begin(), ps.free_surface.end(), 1));
 }
 

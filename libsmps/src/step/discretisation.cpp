@@ -23,16 +23,6 @@ bool Discretisation<Dim>::refresh(ParticleSet<Dim>& ps, int reorder_interval) {
 }
 
 template <int Dim>
-void Discretisation<Dim>::update_pairs(const std::vector<Vec<Dim>>& x) {
-  pairs_.update(list_, x, &kernels_.density, &kernels_.laplacian, &kernels_.gradient);
-}
-
-template <int Dim>
-void Discretisation<Dim>::update_laplacian_pairs(const std::vector<Vec<Dim>>& x) {
-  pairs_.update(list_, x, nullptr, &kernels_.laplacian, nullptr);
-}
-
-template <int Dim>
 NeighborListState<Dim> Discretisation<Dim>::state() const {
   return {list_.built_at(), list_.builds(), rebuilds_since_reorder_};
 }

@@ -11,8 +11,8 @@ void Prediction<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, con
                             StepReport& rep) {
   if (nu > 0.0) {
     if (disc.refresh(ps, reorder_interval)) rep.neighbor_rebuild = true;
-    disc.update_laplacian_pairs(ps.position);
-    laplacian_fluid(disc.list(), disc.pairs().w_laplacian, ps.kind, ps.velocity, disc.kernels().laplacian_coef,
+    disc.use_positions(ps.position);
+    laplacian_fluid(disc.pairs(), disc.kernels().laplacian, ps.kind, ps.velocity, disc.kernels().laplacian_coef,
                     lap_u_);
   }
   const std::size_t n = ps.size();

@@ -23,7 +23,7 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const auto& list = disc.list();
-  const auto& pairs = disc.pairs();
+  const PairGeometry<Dim> pairs = disc.pairs();
   SourceInput<Dim> in{list, pairs, kinds, ps.velocity, ps.number_density, rho, dt};
   if (start) {
     in.start_density = &start->number_density;
@@ -32,11 +32,11 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
   source_->evaluate(in, b_);
   const bool surface_zero = surface_->all_zero();
   if (!surface_zero) {
-    SurfaceDirichletInput<Dim> surface_in{list, pairs, kinds, ps.free_surface, ps.pressure};
+    SurfaceDirichletInput<Dim> surface_in{list, pairs, disc.kernels().density, kinds, ps.free_surface, ps.pressure};
     if (body_force_.squaredNorm() > 0.0) surface_in.body_force = &body_force_;
     surface_->values(surface_in, surface_value_);
   }
-  KnownNeighbors<Dim> known{list, pairs, kinds, ps.free_surface};
+  KnownNeighbors<Dim> known{pairs, disc.kernels().laplacian, kinds, ps.free_surface};
   known.surface_value = surface_zero ? nullptr : &surface_value_;
   known.dummy_gradient = extrapolation;
   known.coef = disc.kernels().laplacian_coef;
@@ -47,7 +47,7 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
     order_ids_ = ps.id;
     ++particle_order_;
   }
-  assemble_ppe(list, pairs.w_laplacian, kinds, ps.free_surface, b_, ps.pressure, disc.kernels().laplacian_coef,
+  assemble_ppe(pairs, disc.kernels().laplacian, kinds, ps.free_surface, b_, ps.pressure, disc.kernels().laplacian_coef,
                compressibility_ * rho / (dt * dt), ppe_, layout, particle_order_);
   const auto t1 = Clock::now();
   const SolveStats stats = solver_->solve(ppe_.matrix, ppe_.rhs, ppe_.solution);

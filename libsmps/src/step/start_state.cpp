@@ -6,8 +6,8 @@ namespace smps {
 
 template <int Dim>
 void StartState<Dim>::compute(const ParticleSet<Dim>& ps, const Discretisation<Dim>& disc) {
-  // One pass over the pairs, without the pair cache (which holds the
-  // predicted positions' geometry for the rest of the step).
+  // One pass over the pairs at the start-of-step positions (the other
+  // stages read the pairs at the predicted ones).
   const auto& list = disc.list();
   const Kernel& w = disc.kernels().density;
   const double coef = Dim / disc.kernels().ref_density.n0;

@@ -30,20 +30,22 @@ template <int Dim>
 void WallPressureModel<Dim>::fill_wall_pressure(ParticleSet<Dim>& ps, const Discretisation<Dim>& disc) const {
   if (mode_ != WallPressure::Hydrostatic) return;
   const auto& list = disc.list();
-  const auto& pairs = disc.pairs();
-  const auto& idx = list.indices();
-  const auto& w = pairs.w_laplacian;
+  const PairGeometry<Dim> pairs = disc.pairs();
+  const Kernel& laplacian = disc.kernels().laplacian;
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != ParticleKind::Wall) continue;
     double sum_w = 0.0, sum_p = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      const std::uint32_t j = idx[k];
-      if (w[k] <= 0.0 || ps.kind[j] != ParticleKind::Fluid) continue;
+      Pair<Dim> p;
+      if (!pairs.within(laplacian, i, k, p)) continue;
+      if (ps.kind[p.j] != ParticleKind::Fluid) continue;
+      const double w = laplacian.value(p.d);
+      if (w <= 0.0) continue;
       // p_w = p_f + G . (x_w - x_f), and x_w - x_f = -r_ij here (i the wall).
-      sum_p += w[k] * (ps.pressure[j] - gradient_.dot(pairs.rij[k]));
-      sum_w += w[k];
+      sum_p += w * (ps.pressure[p.j] - gradient_.dot(p.r));
+      sum_w += w;
     }
     ps.pressure[i] = sum_w > 0.0 ? std::max(0.0, sum_p / sum_w) : 0.0;
   }

@@ -21,10 +21,13 @@ std::size_t DensityAndDistributionSurface<Dim>::detect(const SurfaceInput<Dim>& 
       double sw = 0.0;
       Vec<Dim> centroid = Vec<Dim>::Zero();
       for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
-        if (in.pairs.dist[k] >= c_.density_radius) continue;
+        Pair<Dim> p;
+        if (!in.pairs.within(in.density, i, k, p)) continue;
+        if (p.d >= c_.density_radius) continue;
         ++count;
-        sw += in.pairs.w_density[k];
-        centroid += in.pairs.w_density[k] * in.pairs.rij[k];
+        const double w = in.density.value(p.d);
+        sw += w;
+        centroid += w * p.r;
       }
       on_surface = count < count_limit || (sw > 0.0 && (centroid / sw).squaredNorm() > offset2);
     }

@@ -20,9 +20,12 @@ std::size_t DistributionSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::v
       double sw = 0.0;
       Vec<Dim> centroid = Vec<Dim>::Zero();
       for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
-        if (in.pairs.dist[k] >= c_.density_radius) continue;
-        sw += in.pairs.w_density[k];
-        centroid += in.pairs.w_density[k] * in.pairs.rij[k];
+        Pair<Dim> p;
+        if (!in.pairs.within(in.density, i, k, p)) continue;
+        if (p.d >= c_.density_radius) continue;
+        const double w = in.density.value(p.d);
+        sw += w;
+        centroid += w * p.r;
       }
       on_surface = !(sw > 0.0) || (centroid / sw).squaredNorm() > offset2;
     }

@@ -10,14 +10,12 @@ namespace smps {
 template <int Dim>
 bool EigenvalueScanSurface<Dim>::scan_finds_neighbor(const SurfaceInput<Dim>& in, std::size_t i,
                                                      const Vec<Dim>& normal) const {
-  const auto& idx = in.list.indices();
   const double h2 = h_ * h_;
   const double near2 = 2.0 * h2;  // (sqrt(2) h)^2
   for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
-    (void)idx;
-    const Vec<Dim>& r = in.pairs.rij[k];  // x_j - x_i
-    const Vec<Dim> from_t = r - h_ * normal;  // x_j - T
-    const double d2 = in.pairs.dist[k] * in.pairs.dist[k];
+    const Pair<Dim> p = in.pairs.at(i, k);  // p.r = x_j - x_i
+    const Vec<Dim> from_t = p.r - h_ * normal;  // x_j - T
+    const double d2 = p.d * p.d;
     if (d2 >= near2) {
       if (from_t.squaredNorm() < h2) return true;
     } else {
@@ -36,7 +34,6 @@ std::size_t EigenvalueScanSurface<Dim>::detect(const SurfaceInput<Dim>& in, std:
   const std::size_t np = in.list.size();
   flag.assign(np, 0);
   const double coef = Dim / n0_;
-  const auto& w = in.pairs.w_density;
   std::size_t surface = 0;
 #pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)
   for (std::size_t i = 0; i < np; ++i) {
@@ -44,11 +41,12 @@ std::size_t EigenvalueScanSurface<Dim>::detect(const SurfaceInput<Dim>& in, std:
     Mat<Dim> m = Mat<Dim>::Zero();
     Vec<Dim> centroid = Vec<Dim>::Zero();
     for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
-      if (w[k] <= 0.0) continue;
-      const Vec<Dim>& r = in.pairs.rij[k];
-      const double d = in.pairs.dist[k];
-      m.noalias() += (w[k] / (d * d)) * r * r.transpose();
-      centroid += w[k] * r;
+      Pair<Dim> p;
+      if (!in.pairs.within(in.density, i, k, p)) continue;
+      const double w = in.density.value(p.d);
+      if (w <= 0.0) continue;
+      m.noalias() += (w / (p.d * p.d)) * p.r * p.r.transpose();
+      centroid += w * p.r;
     }
     m *= coef;
     const double lambda = Eigen::SelfAdjointEigenSolver<Mat<Dim>>(m, Eigen::EigenvaluesOnly).eigenvalues()[0];

@@ -12,14 +12,17 @@ void HydrostaticSurfacePressure<Dim>::values(const SurfaceDirichletInput<Dim>& i
   value.assign(n, 0.0);
   if (!in.body_force) return;  // no gravity: p = 0 on the surface
   const Vec<Dim>& rho_g = *in.body_force;
-  const auto& idx = in.list.indices();
-  const auto& w = in.pairs.w_density;
 #pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) continue;
     Vec<Dim> centroid = Vec<Dim>::Zero();
-    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k)
-      if (w[k] > 0.0 && in.kind[idx[k]] != ParticleKind::Dummy) centroid += w[k] * in.pairs.rij[k];
+    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
+      Pair<Dim> p;
+      if (!in.pairs.within(in.density, i, k, p)) continue;
+      if (in.kind[p.j] == ParticleKind::Dummy) continue;
+      const double w = in.density.value(p.d);
+      if (w > 0.0) centroid += w * p.r;
+    }
     const double c = centroid.norm();
     if (!(c > 0.0)) continue;  // alone: the interface is all around
     const Vec<Dim> outward = -centroid / c;

@@ -3,9 +3,10 @@
 namespace smps {
 
 template <int Dim>
-std::size_t release_isolated_groups(const NeighborList<Dim>& list, const std::vector<double>& w,
+std::size_t release_isolated_groups(const PairGeometry<Dim>& pairs, const Kernel& laplacian,
                                     const std::vector<ParticleKind>& kind, std::size_t max_group_size,
                                     std::vector<std::uint8_t>& flag, GroupScratch& scratch) {
+  const auto& list = pairs.list();
   const std::size_t np = list.size();
   const auto& idx = list.indices();
   auto unknown = [&](std::size_t i) { return kind[i] != ParticleKind::Dummy && !flag[i]; };
@@ -25,7 +26,7 @@ std::size_t release_isolated_groups(const NeighborList<Dim>& list, const std::ve
       const std::uint32_t i = members[m];
       for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
         const std::uint32_t j = idx[k];
-        if (w[k] <= 0.0 || kind[j] == ParticleKind::Dummy) continue;
+        if (kind[j] == ParticleKind::Dummy || pairs.weight(laplacian, i, k) <= 0.0) continue;
         if (flag[j]) {
           anchored = true;
         } else if (group[j] < 0) {
@@ -44,7 +45,7 @@ std::size_t release_isolated_groups(const NeighborList<Dim>& list, const std::ve
         const std::uint32_t i = members[m];
         for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
           const std::uint32_t j = idx[k];
-          if (w[k] > 0.0 && kind[j] != ParticleKind::Dummy && !flag[j] && group[j] < 0) {
+          if (kind[j] != ParticleKind::Dummy && !flag[j] && group[j] < 0 && pairs.weight(laplacian, i, k) > 0.0) {
             group[j] = next;
             members.push_back(j);
           }
@@ -56,10 +57,10 @@ std::size_t release_isolated_groups(const NeighborList<Dim>& list, const std::ve
   return released;
 }
 
-template std::size_t release_isolated_groups<2>(const NeighborList<2>&, const std::vector<double>&,
+template std::size_t release_isolated_groups<2>(const PairGeometry<2>&, const Kernel&,
                                                 const std::vector<ParticleKind>&, std::size_t,
                                                 std::vector<std::uint8_t>&, GroupScratch&);
-template std::size_t release_isolated_groups<3>(const NeighborList<3>&, const std::vector<double>&,
+template std::size_t release_isolated_groups<3>(const PairGeometry<3>&, const Kernel&,
                                                 const std::vector<ParticleKind>&, std::size_t,
                                                 std::vector<std::uint8_t>&, GroupScratch&);
 

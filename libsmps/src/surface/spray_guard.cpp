@@ -12,7 +12,7 @@ std::size_t SprayGuardSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::vec
   for (std::size_t i = 0; i < np; ++i) {
     if (flag[i] || in.kind[i] != ParticleKind::Fluid) continue;
     int count = 0;
-    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) count += in.pairs.dist[k] < density_radius_;
+    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) count += in.pairs.dist(i, k) < density_radius_;
     if (count < count_limit_) {
       flag[i] = 1;
       ++surface;

@@ -28,8 +28,6 @@ class ExtrapolatedSurfacePressure final : public SurfaceDirichlet<Dim> {
   void values(const SurfaceDirichletInput<Dim>& in, std::vector<double>& value) override {
     const std::size_t n = in.kind.size();
     value.assign(n, 0.0);
-    const auto& idx = in.list.indices();
-    const auto& w = in.pairs.w_density;
 #pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
     for (std::size_t i = 0; i < n; ++i) {
       if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) continue;
@@ -37,12 +35,14 @@ class ExtrapolatedSurfacePressure final : public SurfaceDirichlet<Dim> {
       Vec<Dim> s = Vec<Dim>::Zero(), centroid = Vec<Dim>::Zero();
       int used = 0;
       for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
-        const std::uint32_t j = idx[k];
-        if (w[k] <= 0.0 || in.kind[j] == ParticleKind::Dummy) continue;
-        const Vec<Dim>& r = in.pairs.rij[k];
-        L.noalias() += (w[k] * r) * r.transpose();
-        s += (w[k] * (in.last_pressure[j] - in.last_pressure[i])) * r;
-        centroid += w[k] * r;
+        Pair<Dim> p;
+        if (!in.pairs.within(in.density, i, k, p)) continue;
+        if (in.kind[p.j] == ParticleKind::Dummy) continue;
+        const double w = in.density.value(p.d);
+        if (w <= 0.0) continue;
+        L.noalias() += (w * p.r) * p.r.transpose();
+        s += (w * (in.last_pressure[p.j] - in.last_pressure[i])) * p.r;
+        centroid += w * p.r;
         ++used;
       }
       // Too few neighbours to fit a gradient (spray): the interface is all

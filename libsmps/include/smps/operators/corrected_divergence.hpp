@@ -18,14 +18,14 @@
 // sparse neighbourhoods: spray), the particle takes the standard model.
 #include <vector>
 
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 
 namespace smps {
 
 // For non-dummy particles; dummies get 0. n0: the lattice reference density
-// of the kernel of `w` (for the fallback).
+// of `kernel` (for the fallback).
 template <int Dim>
-void divergence_corrected(const NeighborList<Dim>& list, const PairCache<Dim>& cache, const std::vector<double>& w,
+void divergence_corrected(const PairGeometry<Dim>& pairs, const Kernel& kernel,
                           const std::vector<ParticleKind>& kind, const std::vector<Vec<Dim>>& u, double n0,
                           double min_det_ratio, std::vector<double>& div);
 

@@ -9,6 +9,7 @@
 //                    so w'' = 40 q^3 >= 0 on [0,1): repulsion grows
 //                    monotonically as particles approach. Unit integral.
 #include <cmath>
+#include <limits>
 
 #include "smps/setup/numerics.hpp"
 
@@ -26,6 +27,10 @@ class Kernel {
 
   KernelType type() const { return type_; }
   double radius() const { return radius_; }
+  // A squared distance above this is outside the support whatever the
+  // rounding of its square root (radius^2 with 4 ulps to spare): a pair
+  // beyond it has w = 0 without the root being taken.
+  double outside_squared() const { return outside_squared_; }
   double h() const { return h_; }
 
   double value(double r) const {
@@ -113,6 +118,7 @@ class Kernel {
   double h_ = 1.0;
   double inv_h_ = 1.0;
   double sigma_ = 1.0;  // C_d / h^d for the quintics
+  double outside_squared_ = 1.0 + 4.0 * std::numeric_limits<double>::epsilon();
 };
 
 }  // namespace smps

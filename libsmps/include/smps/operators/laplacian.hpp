@@ -3,7 +3,7 @@
 // viscosity.
 #include <vector>
 
-#include "smps/neighbors/neighbor_list.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 
 namespace smps {
 
@@ -11,8 +11,7 @@ namespace smps {
 // neighbours (walls and dummies carry their prescribed velocity: no slip),
 // for fluid particles only.
 template <int Dim>
-void laplacian_fluid(const NeighborList<Dim>& list, const std::vector<double>& w,
-                     const std::vector<ParticleKind>& kind, const std::vector<Vec<Dim>>& u, double coef,
-                     std::vector<Vec<Dim>>& out);
+void laplacian_fluid(const PairGeometry<Dim>& pairs, const Kernel& kernel, const std::vector<ParticleKind>& kind,
+                     const std::vector<Vec<Dim>>& u, double coef, std::vector<Vec<Dim>>& out);
 
 }  // namespace smps

@@ -9,18 +9,17 @@ namespace smps {
 template <int Dim>
 class MpsGradient final : public PressureGradient<Dim> {
  public:
-  // weights: which of the pair cache's kernel values to use; n0: that
-  // kernel's lattice reference density.
-  using Weights = std::vector<double> PairCache<Dim>::*;
-  MpsGradient(Weights weights, double n0, PressureReference reference);
+  // kernel: the weight w_ij; n0: its lattice reference density.
+  MpsGradient(const Kernel& kernel, double n0, PressureReference reference);
 
   std::size_t evaluate(const GradientInput<Dim>& in, std::vector<Vec<Dim>>& grad) override;
   const char* name() const override { return "GRADIENT_MPS"; }
-  // The gradient at one particle (also the symmetric gradient's fallback).
-  Vec<Dim> at(const GradientInput<Dim>& in, std::size_t i) const;
+  // The gradient at one particle (also the symmetric gradient's fallback);
+  // `row` is work space, reused.
+  Vec<Dim> at(const GradientInput<Dim>& in, std::size_t i, std::vector<WeightedPair<Dim>>& row) const;
 
  private:
-  Weights weights_;
+  Kernel kernel_;
   double coef_;  // d / n0
   PressureReference reference_;
 };

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/operators/kernel_set.hpp"
 #include "smps/setup/numerics.hpp"
 
@@ -17,7 +17,7 @@ namespace smps {
 template <int Dim>
 struct GradientInput {
   const NeighborList<Dim>& list;
-  const PairCache<Dim>& pairs;
+  PairGeometry<Dim> pairs;
   const std::vector<ParticleKind>& kind;
   const std::vector<double>& pressure;
   const std::vector<std::uint8_t>& compute;  // 1 where the gradient is wanted
@@ -31,32 +31,32 @@ struct GradientInput {
   bool minimum_over_solved = false;
 };
 
-// The pressure particle j carries as seen from i, or false when j carries
-// none (a dummy whose pressure is not extrapolated).
+// The pressure particle j (at r = x_j - x_i) carries as seen from i, or
+// false when j carries none (a dummy whose pressure is not extrapolated).
 template <int Dim>
-inline bool neighbor_pressure(const GradientInput<Dim>& in, std::size_t i, std::uint32_t j, std::uint32_t k,
+inline bool neighbor_pressure(const GradientInput<Dim>& in, std::size_t i, std::uint32_t j, const Vec<Dim>& r,
                               double& p) {
   if (in.kind[j] != ParticleKind::Dummy) {
     p = in.pressure[j];
     return true;
   }
   if (!in.dummy_gradient) return false;
-  p = in.pressure[i] + in.dummy_gradient->dot(in.pairs.rij[k]);
+  p = in.pressure[i] + in.dummy_gradient->dot(r);
   return true;
 }
 
 // What the gradient at i subtracts from p_j: p_i itself, or the minimum over
-// i and its pressure-carrying neighbours within the support of `w`.
+// i and its pressure-carrying neighbours in `row` (i's pairs within the
+// support of the gradient's kernel, PairGeometry::gather).
 template <int Dim>
-double reference_pressure(const GradientInput<Dim>& in, const std::vector<double>& w, std::size_t i,
+double reference_pressure(const GradientInput<Dim>& in, const std::vector<WeightedPair<Dim>>& row, std::size_t i,
                           PressureReference reference) {
   double pm = in.pressure[i];
   if (reference == PressureReference::Own) return pm;
-  const auto& idx = in.list.indices();
-  for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
+  for (const WeightedPair<Dim>& p : row) {
     double pj;
-    if (in.minimum_over_solved && in.kind[idx[k]] == ParticleKind::Dummy) continue;
-    if (w[k] > 0.0 && neighbor_pressure(in, i, idx[k], k, pj)) pm = std::min(pm, pj);
+    if (in.minimum_over_solved && in.kind[p.j] == ParticleKind::Dummy) continue;
+    if (neighbor_pressure(in, i, p.j, p.r, pj)) pm = std::min(pm, pj);
   }
   return pm;
 }

@@ -22,14 +22,15 @@ struct SymmetricGradientOptions {
 template <int Dim>
 class SymmetricGradient final : public PressureGradient<Dim> {
  public:
-  // fallback: the MPS gradient used where L_i is near singular and the
-  // options ask for FALLBACK_MPS.
-  SymmetricGradient(SymmetricGradientOptions options, MpsGradient<Dim> fallback);
+  // kernel: the gradient kernel; fallback: the MPS gradient used where L_i
+  // is near singular and the options ask for FALLBACK_MPS.
+  SymmetricGradient(const Kernel& kernel, SymmetricGradientOptions options, MpsGradient<Dim> fallback);
 
   std::size_t evaluate(const GradientInput<Dim>& in, std::vector<Vec<Dim>>& grad) override;
   const char* name() const override { return "GRADIENT_SYMMETRIC"; }
 
  private:
+  Kernel kernel_;
   SymmetricGradientOptions options_;
   MpsGradient<Dim> fallback_;
   std::vector<double> volume_n_;  // work array, reused

@@ -25,14 +25,15 @@ class CorrectedMixedSource final : public PpeSourceTerm<Dim> {
  public:
   // n0: of the density kernel (the density term); laplacian_n0: of the
   // Laplacian kernel, whose support the divergence uses (its fallback).
-  CorrectedMixedSource(double gamma, double n0, double laplacian_n0, double min_det_ratio)
-      : gamma_(gamma), n0_(n0), laplacian_n0_(laplacian_n0), min_det_ratio_(min_det_ratio) {}
+  CorrectedMixedSource(double gamma, double n0, const Kernel& laplacian, double laplacian_n0, double min_det_ratio)
+      : gamma_(gamma), n0_(n0), laplacian_n0_(laplacian_n0), min_det_ratio_(min_det_ratio), laplacian_(laplacian) {}
   void evaluate(const SourceInput<Dim>& in, std::vector<double>& source) override;
   const char* name() const override { return "MIXED_CORRECTED"; }
   bool needs_start_state() const override { return true; }
 
  private:
   double gamma_, n0_, laplacian_n0_, min_det_ratio_;
+  Kernel laplacian_;
   std::vector<double> divergence_;  // work array, reused
 };
 

@@ -16,13 +16,15 @@ namespace smps {
 template <int Dim>
 class ErrorCompensatingSource final : public PpeSourceTerm<Dim> {
  public:
-  explicit ErrorCompensatingSource(double n0) : n0_(n0) {}
+  // density: the kernel of the divergence; n0: its lattice reference.
+  ErrorCompensatingSource(double n0, const Kernel& density) : n0_(n0), kernel_(density) {}
   void evaluate(const SourceInput<Dim>& in, std::vector<double>& source) override;
   const char* name() const override { return "ERROR_COMPENSATING"; }
   bool needs_start_state() const override { return true; }
 
  private:
   double n0_;
+  Kernel kernel_;
   std::vector<double> divergence_;  // work array, reused
 };
 

@@ -9,14 +9,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 
 namespace smps {
 
 template <int Dim>
 struct KnownNeighbors {
-  const NeighborList<Dim>& list;
-  const PairCache<Dim>& pairs;  // rij and the Laplacian kernel's w
+  PairGeometry<Dim> pairs;
+  const Kernel& laplacian;  // w_lap
   const std::vector<ParticleKind>& kind;
   const std::vector<std::uint8_t>& surface;
   const std::vector<double>* surface_value = nullptr;  // q; null = all 0

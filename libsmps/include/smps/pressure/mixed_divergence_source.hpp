@@ -12,13 +12,15 @@ namespace smps {
 template <int Dim>
 class MixedDivergenceSource final : public PpeSourceTerm<Dim> {
  public:
-  MixedDivergenceSource(double gamma, double n0) : gamma_(gamma), n0_(n0) {}
+  // density: the kernel of the divergence; n0: its lattice reference.
+  MixedDivergenceSource(double gamma, double n0, const Kernel& density) : gamma_(gamma), n0_(n0), kernel_(density) {}
   void evaluate(const SourceInput<Dim>& in, std::vector<double>& source) override;
   const char* name() const override { return "MIXED_DIVERGENCE"; }
   bool needs_start_state() const override { return true; }
 
  private:
   double gamma_, n0_;
+  Kernel kernel_;
   std::vector<double> divergence_;  // work array, reused
 };
 

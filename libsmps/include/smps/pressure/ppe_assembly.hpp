@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "smps/neighbors/neighbor_list.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/pressure/csr_matrix.hpp"
 
 namespace smps {
@@ -42,6 +42,7 @@ struct PpeSystem {
   Eigen::VectorXd solution;
   std::vector<int> unknown_of;             // particle -> unknown index, or -1
   std::vector<std::uint32_t> particle_of;  // unknown -> particle
+  std::vector<int> row_fill;               // entries written per row (assembly work space)
   // What the stamps of `matrix` were made from.
   PpeLayout layout = PpeLayout::Reduced;
   long list_build = -1, particle_order = -1;
@@ -54,8 +55,8 @@ struct PpeSystem {
 // `particle_order` changes whenever the particles were permuted (it keeps
 // the numbering stamp of the wider layouts honest).
 template <int Dim>
-void assemble_ppe(const NeighborList<Dim>& list, const std::vector<double>& w_laplacian,
-                  const std::vector<ParticleKind>& kind, const std::vector<std::uint8_t>& surface,
+void assemble_ppe(const PairGeometry<Dim>& pairs, const Kernel& laplacian, const std::vector<ParticleKind>& kind,
+                  const std::vector<std::uint8_t>& surface,
                   const std::vector<double>& source, const std::vector<double>& pressure, double coef,
                   double diagonal_shift, PpeSystem& system, PpeLayout layout = PpeLayout::Reduced,
                   long particle_order = 0);

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/operators/kernel_set.hpp"
 #include "smps/setup/numerics.hpp"
 
@@ -17,7 +17,7 @@ namespace smps {
 template <int Dim>
 struct SourceInput {
   const NeighborList<Dim>& list;
-  const PairCache<Dim>& pairs;
+  PairGeometry<Dim> pairs;
   const std::vector<ParticleKind>& kind;
   const std::vector<Vec<Dim>>& velocity;      // u*
   const std::vector<double>& number_density;  // n* with the density kernel

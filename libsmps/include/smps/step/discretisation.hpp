@@ -1,9 +1,9 @@
 #pragma once
 // What every stage of the step shares: the three kernels with their lattice
-// references, the Verlet neighbour list over the particles, and the pair
-// cache (geometry and kernel values of every listed pair).
+// references, the Verlet neighbour list over the particles, and the pairs'
+// geometry at the positions of the stage.
 #include "smps/neighbors/neighbor_list.hpp"
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/operators/kernel_set.hpp"
 #include "smps/particles/particle_set.hpp"
 #include "smps/setup/numerics.hpp"
@@ -19,7 +19,9 @@ class Discretisation {
 
   const KernelSet& kernels() const { return kernels_; }
   const NeighborList<Dim>& list() const { return list_; }
-  const PairCache<Dim>& pairs() const { return pairs_; }
+  // The listed pairs at the positions last given to use_positions; those
+  // positions must still be the ones the caller means.
+  PairGeometry<Dim> pairs() const { return {list_, *positions_}; }
 
   // Rebuilds the list (list radius = widest kernel + skin) once a particle
   // has moved half the skin since the last build, or on the first call.
@@ -29,10 +31,8 @@ class Discretisation {
   // The particle set changed size (particles removed): the next refresh
   // rebuilds the list.
   void invalidate() { force_rebuild_ = true; }
-  // Pair geometry and all three kernels' values at these positions.
-  void update_pairs(const std::vector<Vec<Dim>>& x);
-  // Pair geometry and the Laplacian kernel only (the explicit viscosity).
-  void update_laplacian_pairs(const std::vector<Vec<Dim>>& x);
+  // The positions that pairs() evaluates the pairs at, until the next call.
+  void use_positions(const std::vector<Vec<Dim>>& x) { positions_ = &x; }
 
   // The list's history, for a checkpoint (SimulationState).
   NeighborListState<Dim> state() const;
@@ -48,7 +48,7 @@ class Discretisation {
   long rebuilds_since_reorder_ = 0;
   bool force_rebuild_ = false;
   NeighborList<Dim> list_;
-  PairCache<Dim> pairs_;
+  const std::vector<Vec<Dim>>* positions_ = nullptr;
 };
 
 extern template class Discretisation<2>;

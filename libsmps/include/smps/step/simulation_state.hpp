@@ -11,7 +11,7 @@
 // particles when the scene has none), the removal counts, each wall group's
 // current velocity (set by a co-simulation), and the neighbour list's
 // history, so that the continued run rebuilds and reorders at the same
-// steps. The list itself, the pair cache, reference densities and the
+// steps. The list itself, reference densities and the
 // stages' work arrays are rebuilt from these.
 #include <cstddef>
 #include <vector>

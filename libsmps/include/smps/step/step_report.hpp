@@ -31,8 +31,8 @@ struct StepReport {
   double seconds_total = 0.0;  // wall time of the whole step
   // Where the step's wall time went (they add up to seconds_total): the
   // neighbour search (list rebuilds and reorders), the PPE's source and
-  // matrix, its solve, and everything else (pair cache, number density,
-  // surface, viscosity, gradient, correction, wall forces).
+  // matrix, its solve, and everything else (number density, surface,
+  // viscosity, gradient, correction, wall forces).
   double seconds_neighbors = 0.0;
   double seconds_ppe_assembly = 0.0;
   double seconds_ppe_solve = 0.0;

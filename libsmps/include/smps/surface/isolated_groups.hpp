@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "smps/neighbors/neighbor_list.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 
 namespace smps {
 
@@ -12,8 +12,8 @@ namespace smps {
 // max_group_size particles are spray (a few particles so close that the
 // rational kernel makes their n* exceed beta n0, flying free): they are
 // flagged as free surface. Larger groups are left alone, so that a sealed
-// tank is reported by the solver rather than silently zeroed. `w` holds the
-// Laplacian kernel values (the PPE's connectivity); `scratch` is reused
+// tank is reported by the solver rather than silently zeroed. `laplacian` is
+// the Laplacian kernel (its support is the PPE's connectivity); `scratch` is reused
 // between calls. Returns the number of particles flagged.
 // Work arrays of the flood fill, kept between steps.
 struct GroupScratch {
@@ -22,7 +22,7 @@ struct GroupScratch {
 };
 
 template <int Dim>
-std::size_t release_isolated_groups(const NeighborList<Dim>& list, const std::vector<double>& w,
+std::size_t release_isolated_groups(const PairGeometry<Dim>& pairs, const Kernel& laplacian,
                                     const std::vector<ParticleKind>& kind, std::size_t max_group_size,
                                     std::vector<std::uint8_t>& flag, GroupScratch& scratch);
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/operators/kernel_set.hpp"
 #include "smps/setup/numerics.hpp"
 
@@ -16,7 +16,8 @@ namespace smps {
 template <int Dim>
 struct SurfaceInput {
   const NeighborList<Dim>& list;
-  const PairCache<Dim>& pairs;
+  PairGeometry<Dim> pairs;
+  const Kernel& density;  // the density kernel
   const std::vector<ParticleKind>& kind;
   const std::vector<double>& number_density;  // with the density kernel
 };

@@ -18,7 +18,7 @@
 #include <memory>
 #include <vector>
 
-#include "smps/neighbors/pair_cache.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/setup/numerics.hpp"
 
 namespace smps {
@@ -26,7 +26,8 @@ namespace smps {
 template <int Dim>
 struct SurfaceDirichletInput {
   const NeighborList<Dim>& list;
-  const PairCache<Dim>& pairs;
+  PairGeometry<Dim> pairs;
+  const Kernel& density;  // the density kernel
   const std::vector<ParticleKind>& kind;
   const std::vector<std::uint8_t>& surface;
   const std::vector<double>& last_pressure;  // the previous step's field
