@@ -97,6 +97,47 @@ TEST(AmgPcg, AgreesWithCholmodAndKeepsItsHierarchy) {
   EXPECT_LT(relative_difference(Problem::pressure(sys, pb.surface), p_ref2), 1e-9);
 }
 
+// The hierarchy setup hands the matrix's rows to HYPRE in place, each with
+// its diagonal moved to the front: afterwards every row is as it was.
+TEST(AmgPcg, LeavesTheMatrixAsItWas) {
+  Problem pb;
+  PpeSystem sys;
+  pb.assemble(sys, PpeLayout::AllParticles);
+  const CsrMatrix before = sys.matrix;
+  AmgPcgSolver amg(1e-12, 200);
+  const SolveStats s = amg.solve(sys.matrix, sys.rhs, sys.solution);
+  ASSERT_TRUE(s.converged) << s.message;
+  ASSERT_TRUE(s.setup);
+  EXPECT_EQ(sys.matrix.row_ptr, before.row_ptr);
+  EXPECT_EQ(sys.matrix.col, before.col);
+  EXPECT_EQ(sys.matrix.val, before.val);
+}
+
+// A row without its diagonal entry is refused with the row named, and the
+// matrix is left alone.
+TEST(AmgPcg, RefusesARowWithoutADiagonal) {
+  Problem pb;
+  PpeSystem sys;
+  pb.assemble(sys, PpeLayout::AllParticles);
+  CsrMatrix& a = sys.matrix;
+  // Row 5 loses its diagonal: give it the column of a neighbour it lacks.
+  int d = -1;
+  for (int k = a.row_ptr[5]; k < a.row_ptr[6]; ++k)
+    if (a.col[static_cast<std::size_t>(k)] == 5) d = k;
+  ASSERT_GE(d, 0);
+  a.col[static_cast<std::size_t>(d)] = a.rows - 1;
+  const CsrMatrix broken = a;
+  AmgPcgSolver amg(1e-12, 200);
+  try {
+    amg.solve(a, sys.rhs, sys.solution);
+    ADD_FAILURE() << "a row without a diagonal was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("row 5"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(a.col, broken.col);
+  EXPECT_EQ(a.val, broken.val);
+}
+
 TEST(AmgPcg, DoublePrecisionCycleAgreesToo) {
   Problem pb;
   const std::vector<double> p_ref = reference(pb);

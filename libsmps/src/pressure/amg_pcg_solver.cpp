@@ -2,16 +2,17 @@
 #include "smps/pressure/amg_pcg_solver.hpp"
 
 #include <HYPRE.h>
-#include <HYPRE_IJ_mv.h>
 #include <HYPRE_parcsr_ls.h>
 #include <_hypre_parcsr_ls.h>
 #include <mpi.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "smps/common/parallel.hpp"
@@ -101,6 +102,43 @@ Csr<T> transpose(const Csr<T>& a) {
 
 }  // namespace
 
+// Each row of `a` with its diagonal entry moved to the front (the entries
+// before it shift one place right) for the object's lifetime, as a ParCSR
+// diagonal block has it; the rows are as they were afterwards. Throws
+// std::runtime_error, changing nothing, when a row has no diagonal.
+class DiagonalFirst {
+ public:
+  explicit DiagonalFirst(CsrMatrix& a) : a_(a) {
+    for (int r = 0; r < a_.rows; ++r)
+      if (diagonal(r) < 0)
+        throw std::runtime_error("AMG_PCG: row " + std::to_string(r) + " of the PPE has no diagonal entry");
+    for (int r = 0; r < a_.rows; ++r) {
+      const int b = a_.row_ptr[r], d = diagonal(r);
+      std::rotate(a_.col.begin() + b, a_.col.begin() + d, a_.col.begin() + d + 1);
+      std::rotate(a_.val.begin() + b, a_.val.begin() + d, a_.val.begin() + d + 1);
+    }
+  }
+  ~DiagonalFirst() {
+    // The diagonal goes back before the first column above it (rows are sorted).
+    for (int r = 0; r < a_.rows; ++r) {
+      const int b = a_.row_ptr[r], e = a_.row_ptr[r + 1];
+      const int p = static_cast<int>(std::upper_bound(a_.col.begin() + b + 1, a_.col.begin() + e, r) - a_.col.begin());
+      std::rotate(a_.col.begin() + b, a_.col.begin() + b + 1, a_.col.begin() + p);
+      std::rotate(a_.val.begin() + b, a_.val.begin() + b + 1, a_.val.begin() + p);
+    }
+  }
+  DiagonalFirst(const DiagonalFirst&) = delete;
+  DiagonalFirst& operator=(const DiagonalFirst&) = delete;
+
+ private:
+  int diagonal(int r) const {
+    for (int k = a_.row_ptr[r]; k < a_.row_ptr[r + 1]; ++k)
+      if (a_.col[static_cast<std::size_t>(k)] == r) return k;
+    return -1;
+  }
+  CsrMatrix& a_;
+};
+
 // One V-cycle's data. Level 0's pattern is the caller's matrix (row_ptr and
 // col borrowed per solve, values copied in precision T); the coarser levels
 // and the interpolation P_l (level l+1 -> l) and restriction R_l = P_l^T are
@@ -109,7 +147,7 @@ namespace detail {
 class AmgCycle {
  public:
   virtual ~AmgCycle() = default;
-  virtual void setup(const CsrMatrix& a) = 0;
+  virtual void setup(CsrMatrix& a) = 0;
   virtual void set_fine(const CsrMatrix& a) = 0;
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) = 0;
   virtual int levels() const = 0;
@@ -136,23 +174,25 @@ class CycleImpl final : public detail::AmgCycle {
  public:
   int levels() const override { return static_cast<int>(levels_.size()); }
 
-  void setup(const CsrMatrix& a) override {
+  void setup(CsrMatrix& a) override {
     start_hypre_once();
     const int n = a.rows;
-    HYPRE_IJMatrix ij = nullptr;
-    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij);
-    HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
-    std::vector<HYPRE_Int> rows(static_cast<std::size_t>(n)), sizes(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      rows[static_cast<std::size_t>(i)] = i;
-      sizes[static_cast<std::size_t>(i)] = a.row_ptr[i + 1] - a.row_ptr[i];
-    }
-    HYPRE_IJMatrixSetRowSizes(ij, sizes.data());
-    HYPRE_IJMatrixInitialize(ij);
-    HYPRE_IJMatrixSetValues(ij, n, sizes.data(), rows.data(), a.col.data(), a.val.data());
-    HYPRE_IJMatrixAssemble(ij);
-    HYPRE_ParCSRMatrix pa = nullptr;
-    HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&pa));
+    const int nnz = a.row_ptr[static_cast<std::size_t>(n)];
+    // BoomerAMG reads the fine matrix where it is, in a ParCSR wrapper that
+    // borrows its arrays: a copy of it was the largest allocation of a large
+    // run (HYPRE's IJ interface held two while it assembled). HYPRE wants
+    // each row's diagonal first; the rows are put so for the setup and back
+    // after it.
+    const DiagonalFirst rows_for_hypre(a);
+    HYPRE_BigInt starts[2] = {0, n};
+    hypre_ParCSRMatrix* pa = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0, nnz, 0);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(pa);
+    hypre_CSRMatrixI(diag) = a.row_ptr.data();
+    hypre_CSRMatrixJ(diag) = a.col.data();
+    hypre_CSRMatrixData(diag) = a.val.data();
+    hypre_CSRMatrixOwnsData(diag) = 0;
+    hypre_CSRMatrixInitialize(hypre_ParCSRMatrixOffd(pa));
+    hypre_ParCSRMatrixSetNumNonzeros(pa);
     HYPRE_ParVector pb = nullptr, px = nullptr;
     HYPRE_ParVectorCreate(MPI_COMM_SELF, n, nullptr, &pb);
     HYPRE_ParVectorInitialize(pb);
@@ -170,7 +210,7 @@ class CycleImpl final : public detail::AmgCycle {
     HYPRE_BoomerAMGSetMaxCoarseSize(amg, 64);
     HYPRE_BoomerAMGSetMaxIter(amg, 1);
     HYPRE_BoomerAMGSetTol(amg, 0.0);
-    const HYPRE_Int err = HYPRE_BoomerAMGSetup(amg, pa, pb, px);
+    const HYPRE_Int err = HYPRE_BoomerAMGSetup(amg, reinterpret_cast<HYPRE_ParCSRMatrix>(pa), pb, px);
 
     levels_.clear();
     if (err == 0) {
@@ -205,7 +245,11 @@ class CycleImpl final : public detail::AmgCycle {
     HYPRE_BoomerAMGDestroy(amg);
     HYPRE_ParVectorDestroy(pb);
     HYPRE_ParVectorDestroy(px);
-    HYPRE_IJMatrixDestroy(ij);
+    // (the borrowed arrays are not HYPRE's to free)
+    hypre_CSRMatrixI(diag) = nullptr;
+    hypre_CSRMatrixJ(diag) = nullptr;
+    hypre_CSRMatrixData(diag) = nullptr;
+    hypre_ParCSRMatrixDestroy(pa);
     if (err != 0 || levels_.empty()) throw std::runtime_error("AMG_PCG: BoomerAMG setup failed");
     factor_coarsest();
   }
@@ -376,7 +420,7 @@ AmgPcgSolver::~AmgPcgSolver() = default;
 
 int AmgPcgSolver::levels() const { return cycle_ ? cycle_->levels() : 0; }
 
-SolveStats AmgPcgSolver::solve(const CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+SolveStats AmgPcgSolver::solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   SolveStats stats;
   const int n = a.rows;
   if (n == 0) {

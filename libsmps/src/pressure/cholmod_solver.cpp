@@ -31,7 +31,7 @@ CholmodSolver::~CholmodSolver() {
   cholmod_finish(&k.c);
 }
 
-SolveStats CholmodSolver::solve(const CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+SolveStats CholmodSolver::solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   SolveStats stats;
   stats.iterations = 1;
   if (a.rows == 0) {

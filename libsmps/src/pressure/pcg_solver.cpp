@@ -2,7 +2,7 @@
 
 namespace smps {
 
-SolveStats PcgSolver::solve(const CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+SolveStats PcgSolver::solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   SolveStats stats;
   const int n = a.rows;
   if (n == 0) {

@@ -38,7 +38,7 @@ class AmgPcgSolver final : public PressureSolver {
   AmgPcgSolver(const AmgPcgSolver&) = delete;
   AmgPcgSolver& operator=(const AmgPcgSolver&) = delete;
 
-  SolveStats solve(const CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  SolveStats solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
   const char* name() const override { return "AMG_PCG"; }
   PpeLayout layout() const override { return PpeLayout::AllParticles; }
   long setups() const { return setups_; }

@@ -27,7 +27,7 @@ class CholmodSolver final : public PressureSolver {
   CholmodSolver(const CholmodSolver&) = delete;
   CholmodSolver& operator=(const CholmodSolver&) = delete;
 
-  SolveStats solve(const CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  SolveStats solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
   const char* name() const override { return "CHOLMOD"; }
   PpeLayout layout() const override {
     return analysis_ == CholmodAnalysis::PerList ? PpeLayout::ListPattern : PpeLayout::Reduced;

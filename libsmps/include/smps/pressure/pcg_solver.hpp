@@ -9,7 +9,7 @@ class PcgSolver final : public PressureSolver {
  public:
   PcgSolver(double tolerance, int max_iterations) : tol_(tolerance), max_it_(max_iterations) {}
 
-  SolveStats solve(const CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  SolveStats solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
   const char* name() const override { return "PCG"; }
 
  private:

@@ -24,8 +24,10 @@ struct SolveStats {
 class PressureSolver {
  public:
   virtual ~PressureSolver() = default;
-  // Solves A x = b; x holds the initial guess on entry.
-  virtual SolveStats solve(const CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  // Solves A x = b; x holds the initial guess on entry. A solver may reorder
+  // the entries within a's rows during the call (AMG_PCG hands the rows to
+  // HYPRE in place); a is as it was when the call returns.
+  virtual SolveStats solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
   virtual const char* name() const = 0;
   // The layout of the system this solver wants assembled (ppe_assembly.hpp):
   // what it keeps across solves decides which.
