@@ -289,6 +289,16 @@ SPEED_AGAINST_JSON = os.path.join(os.path.dirname(os.path.dirname(os.path.abspat
                                   "speed_against.json")
 
 
+def speed_table(rows):
+    L = ["| case | method | threads | baseline µs/particle-step | this build | this / baseline "
+         "| baseline peak B/particle | this build | this / baseline |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        bb, tb = r.get("baseline_bytes", float("nan")), r.get("this_bytes", float("nan"))
+        L.append(f"| {r['case']} | {r['method']} | {r.get('threads', 1)} | {r['baseline_us']:.3f} | {r['this_us']:.3f} "
+                 f"| {r['ratio']:.3f} | {bb:.0f} | {tb:.0f} | {tb / bb:.3f} |")
+    return L
+
+
 def _speed_against():
     """bench/speed_against.py's last comparison with an earlier build, if there is one."""
     if not os.path.exists(SPEED_AGAINST_JSON):
@@ -297,12 +307,10 @@ def _speed_against():
         d = json.load(fh)
     L = ["### This build against an earlier one", "",
          f"`{d['command']}` ({d['date']}, source {d['commit']}; 1-minute load average {d['load_average']:.1f}): "
-         f"the same 2D scenes run by both binaries in turn, one thread, medians of {d['rows'][0]['repeats']} runs "
-         f"each of the settled µs per particle-step. Baseline: {d.get('baseline_name') or d['baseline']}.", "",
-         "| case | method | baseline µs/particle-step | this build | this / baseline |", "| --- | --- | --- | --- | --- |"]
-    for r in d["rows"]:
-        L.append(f"| {r['case']} | {r['method']} | {r['baseline_us']:.3f} | {r['this_us']:.3f} | {r['ratio']:.3f} |")
-    return L + [""]
+         f"the same 2D scenes run by both binaries in turn, medians of {d['rows'][0]['repeats']} runs "
+         f"each of the settled µs per particle-step and of the peak resident set per particle (dummies included). "
+         f"Baseline: {d.get('baseline_name') or d['baseline']}.", ""]
+    return L + speed_table(d["rows"]) + [""]
 
 
 def _scaling_row(rows, n, method, solver, threads, dimension=2):
