@@ -28,7 +28,7 @@ TEST(SymmetricGradient, ExactForLinearFieldsWithOwnPressure) {
     SymmetricGradient<2> scalar_fallback(b.gradient, opt, mps);
     opt.fallback = GradientFallback::Mps;
     SymmetricGradient<2> mps_fallback(b.gradient, opt, mps);
-    const GradientInput<2> in{b.list, b.pairs(), b.ps.kind, p, b.all};
+    const GradientInput<2> in{b.pairs(), b.ps.kind, p, b.all};
     std::vector<Vec<2>> grad, other;
     const std::size_t fallbacks = scalar_fallback.evaluate(in, grad);
     EXPECT_EQ(mps_fallback.evaluate(in, other), fallbacks);
@@ -56,7 +56,7 @@ TEST(MpsGradient, ExactOnRegularLatticeInteriorOnly) {
     Block b(24, jitter);
     const auto p = linear_field(b.ps, g, 10.0);
     std::vector<Vec<2>> grad;
-    MpsGradient<2>(rational, n0, PressureReference::Own).evaluate({b.list, b.pairs(), b.ps.kind, p, b.all}, grad);
+    MpsGradient<2>(rational, n0, PressureReference::Own).evaluate({b.pairs(), b.ps.kind, p, b.all}, grad);
     double worst = 0.0, sum = 0.0;
     int count = 0;
     for (std::size_t i = 0; i < b.ps.size(); ++i) {

@@ -19,7 +19,7 @@ std::vector<double> source_of(PpeSource kind, Tank& t, double dt) {
   number_density(t.disc.pairs(), t.disc.kernels().density, n);
   StartState<2> start;
   start.compute(t.ps, t.disc);
-  SourceInput<2> in{t.disc.list(), t.disc.pairs(), t.ps.kind, t.ps.velocity, n, Tank::kRho, dt};
+  SourceInput<2> in{t.disc.pairs(), t.ps.kind, t.ps.velocity, n, Tank::kRho, dt};
   in.start_density = &start.number_density;
   in.start_divergence = &start.divergence;
   std::vector<double> b;

@@ -19,7 +19,7 @@ TEST(EigenvalueScan, FlagsTheTopRowAndNothingInside) {
   number_density(t.disc.pairs(), t.disc.kernels().density, n);
   auto detector = make_surface_detector<2>(num, t.disc.kernels(), Tank::kSpacing);
   std::vector<std::uint8_t> flag;
-  detector->detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, flag);
+  detector->detect({t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, flag);
   for (std::size_t i = 0; i < t.ps.size(); ++i) {
     if (t.ps.kind[i] != ParticleKind::Fluid) continue;
     EXPECT_EQ(flag[i] != 0, t.top_row(i)) << "fluid particle at " << t.ps.position[i].transpose();
@@ -35,7 +35,7 @@ TEST(EigenvalueScan, IgnoresTheNumberDensity) {
   std::vector<double> n(t.ps.size(), 10.0 * t.disc.kernels().ref_density.n0);
   EigenvalueScanSurface<2> scan(t.disc.kernels().ref_density.n0, Tank::kSpacing);
   std::vector<std::uint8_t> flag;
-  scan.detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, flag);
+  scan.detect({t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, flag);
   std::size_t top = 0, flagged_top = 0;
   for (std::size_t i = 0; i < t.ps.size(); ++i)
     if (t.top_row(i)) {
@@ -56,7 +56,7 @@ TEST(SurfaceDirichlet, ExtrapolatedValueIsHalfASpacingOfHydrostaticHead) {
   for (std::size_t i = 0; i < t.ps.size(); ++i) surface[i] = t.top_row(i);
   auto model = make_surface_dirichlet<2>(num, Tank::kSpacing);
   std::vector<double> value;
-  model->values({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, surface, t.ps.pressure}, value);
+  model->values({t.disc.pairs(), t.disc.kernels().density, t.ps.kind, surface, t.ps.pressure}, value);
   const double expected = 0.5 * Tank::kSpacing * Tank::kRho * Tank::kG;
   for (std::size_t i = 0; i < t.ps.size(); ++i) {
     if (!surface[i]) continue;
@@ -85,7 +85,7 @@ struct Cluster {
   }
   std::vector<std::uint8_t> surface() const {
     std::vector<std::uint8_t> flag;
-    make_surface_detector<2>(num, kernels, 1.0)->detect({list, {list, ps.position}, kernels.density, ps.kind, n}, flag);
+    make_surface_detector<2>(num, kernels, 1.0)->detect({{list, ps.position}, kernels.density, ps.kind, n}, flag);
     return flag;
   }
 };
@@ -124,8 +124,8 @@ TEST(SprayGuard, FlagsNothingThatTheRuleLeavesInterior) {
   number_density(t.disc.pairs(), t.disc.kernels().density, n);
   std::vector<std::uint8_t> plain, with_guard;
   make_surface_detector<2>(method_preset(Method::Smps), t.disc.kernels(), Tank::kSpacing)
-      ->detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, plain);
+      ->detect({t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, plain);
   make_surface_detector<2>(guarded, t.disc.kernels(), Tank::kSpacing)
-      ->detect({t.disc.list(), t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, with_guard);
+      ->detect({t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, with_guard);
   EXPECT_EQ(plain, with_guard);
 }

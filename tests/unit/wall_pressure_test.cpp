@@ -19,7 +19,7 @@ double worst_imbalance(Tank& t, bool skip_top_row) {
   auto gradient = make_pressure_gradient<2>(t.setup.numerics, t.disc.kernels());
   std::vector<std::uint8_t> fluid(t.ps.size());
   for (std::size_t i = 0; i < t.ps.size(); ++i) fluid[i] = t.ps.kind[i] == ParticleKind::Fluid;
-  GradientInput<2> in{t.disc.list(), t.disc.pairs(), kinds, t.ps.pressure, fluid};
+  GradientInput<2> in{t.disc.pairs(), kinds, t.ps.pressure, fluid};
   in.dummy_gradient = walls.extrapolation_gradient();
   std::vector<Vec<2>> grad;
   gradient->evaluate(in, grad);

@@ -20,10 +20,8 @@ void divergence_corrected(const PairGeometry<Dim>& pairs, const Kernel& kernel,
     Mat<Dim> C = Mat<Dim>::Zero(), G = Mat<Dim>::Zero();
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
-      if (!pairs.within(kernel, i, k, p)) continue;
-      const double w = kernel.value(p.d);
-      if (w <= 0.0) continue;
-      const Vec<Dim> a = (w / (p.d * p.d)) * p.r;
+      if (!pairs.weighted(kernel, i, k, p)) continue;
+      const Vec<Dim> a = (p.w / (p.d * p.d)) * p.r;
       C.noalias() += a * p.r.transpose();
       G.noalias() += (u[p.j] - u[i]) * a.transpose();
     }

@@ -18,10 +18,8 @@ void divergence_mps(const PairGeometry<Dim>& pairs, const Kernel& kernel, const 
     double s = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
-      if (!pairs.within(kernel, i, k, p)) continue;
-      const double w = kernel.value(p.d);
-      if (w <= 0.0) continue;
-      s += (u[p.j] - u[i]).dot(p.r) * w / (p.d * p.d);
+      if (!pairs.weighted(kernel, i, k, p)) continue;
+      s += (u[p.j] - u[i]).dot(p.r) * p.w / (p.d * p.d);
     }
     div[i] = coef * s;
   }

@@ -10,11 +10,11 @@ MpsGradient<Dim>::MpsGradient(const Kernel& kernel, double n0, PressureReference
 
 template <int Dim>
 Vec<Dim> MpsGradient<Dim>::at(const GradientInput<Dim>& in, std::size_t i,
-                              std::vector<WeightedPair<Dim>>& row) const {
+                              std::vector<Pair<Dim>>& row) const {
   in.pairs.gather(kernel_, i, row);
   const double pm = reference_pressure(in, row, i, reference_);
   Vec<Dim> g = Vec<Dim>::Zero();
-  for (const WeightedPair<Dim>& p : row) {
+  for (const Pair<Dim>& p : row) {
     double pj;
     if (!neighbor_pressure(in, i, p.j, p.r, pj)) continue;
     g += ((pj - pm) * p.w / (p.d * p.d)) * p.r;
@@ -24,11 +24,11 @@ Vec<Dim> MpsGradient<Dim>::at(const GradientInput<Dim>& in, std::size_t i,
 
 template <int Dim>
 std::size_t MpsGradient<Dim>::evaluate(const GradientInput<Dim>& in, std::vector<Vec<Dim>>& grad) {
-  const std::size_t np = in.list.size();
+  const std::size_t np = in.pairs.list().size();
   grad.resize(np);
 #pragma omp parallel if(np >= kParallelMinItems)
   {
-    std::vector<WeightedPair<Dim>> row;
+    std::vector<Pair<Dim>> row;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < np; ++i)
       if (in.compute[i]) grad[i] = at(in, i, row);

@@ -15,12 +15,12 @@ SymmetricGradient<Dim>::SymmetricGradient(const Kernel& kernel, SymmetricGradien
 template <int Dim>
 std::size_t SymmetricGradient<Dim>::evaluate(const GradientInput<Dim>& in, std::vector<Vec<Dim>>& grad) {
   volume_density(in.pairs, kernel_, options_.self_value, volume_n_);
-  const std::size_t np = in.list.size();
+  const std::size_t np = in.pairs.list().size();
   grad.resize(np);
   std::size_t fallbacks = 0;
 #pragma omp parallel reduction(+ : fallbacks) if(np >= kParallelMinItems)
   {
-    std::vector<WeightedPair<Dim>> row;
+    std::vector<Pair<Dim>> row;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       if (!in.compute[i]) continue;
@@ -29,7 +29,7 @@ std::size_t SymmetricGradient<Dim>::evaluate(const GradientInput<Dim>& in, std::
       Mat<Dim> L = Mat<Dim>::Zero();
       Vec<Dim> s = Vec<Dim>::Zero();
       int used = 0;
-      for (const WeightedPair<Dim>& p : row) {
+      for (const Pair<Dim>& p : row) {
         double pj;
         if (!neighbor_pressure(in, i, p.j, p.r, pj)) continue;
         // A dummy has no neighbour row, hence no volume density of its own:

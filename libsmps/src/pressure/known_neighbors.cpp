@@ -15,13 +15,11 @@ void add_known_neighbor_terms(const KnownNeighbors<Dim>& in, std::vector<double>
     double extra = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
-      if (!in.pairs.within(in.laplacian, i, k, p)) continue;
-      const double w = in.laplacian.value(p.d);
-      if (w <= 0.0) continue;
+      if (!in.pairs.weighted(in.laplacian, i, k, p)) continue;
       if (in.kind[p.j] == ParticleKind::Dummy) {
-        if (in.dummy_gradient) extra += w * in.dummy_gradient->dot(p.r);
+        if (in.dummy_gradient) extra += p.w * in.dummy_gradient->dot(p.r);
       } else if (in.surface[p.j] && in.surface_value) {
-        extra += w * (*in.surface_value)[p.j];
+        extra += p.w * (*in.surface_value)[p.j];
       }
     }
     b[i] += in.coef * extra;

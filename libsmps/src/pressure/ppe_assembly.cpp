@@ -84,10 +84,8 @@ void assemble_reduced(const PairGeometry<Dim>& pairs, const Kernel& laplacian, c
       const std::uint32_t j = idx[k];
       if (kind[j] == ParticleKind::Dummy) continue;
       Pair<Dim> p;
-      if (!pairs.within(laplacian, i, k, p)) continue;
-      const double w = laplacian.value(p.d);
-      if (w <= 0.0) continue;
-      const double a = coef * w;
+      if (!pairs.weighted(laplacian, i, k, p)) continue;
+      const double a = coef * p.w;
       diag += a;
       const int c = sys.unknown_of[j];
       if (c < 0) continue;  // Dirichlet neighbour: p_j = 0

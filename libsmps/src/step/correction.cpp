@@ -16,7 +16,7 @@ std::size_t Correction<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<Parti
   const std::size_t n = ps.size();
   is_fluid_.resize(n);
   for (std::size_t i = 0; i < n; ++i) is_fluid_[i] = ps.kind[i] == ParticleKind::Fluid;
-  GradientInput<Dim> in{disc.list(), disc.pairs(), kinds, ps.pressure, is_fluid_};
+  GradientInput<Dim> in{disc.pairs(), kinds, ps.pressure, is_fluid_};
   in.dummy_gradient = extrapolation;
   in.minimum_over_solved = minimum_over_solved_;
   const std::size_t fallbacks = gradient_->evaluate(in, grad_);

@@ -17,7 +17,7 @@ std::size_t DensityAndSurface<Dim>::apply(ParticleSet<Dim>& ps, const std::vecto
   disc.use_positions(ps.position);
   const PairGeometry<Dim> pairs = disc.pairs();
   number_density(pairs, disc.kernels().density, ps.number_density);
-  detector_->detect({disc.list(), pairs, disc.kernels().density, ps.kind, ps.number_density}, ps.free_surface);
+  detector_->detect({pairs, disc.kernels().density, ps.kind, ps.number_density}, ps.free_surface);
   release_isolated_groups(pairs, disc.kernels().laplacian, pressure_kinds, spray_limit_, ps.free_surface, scratch_);
   return static_cast<std::size_t>(std::count(ps.free_surface.begin(), ps.free_surface.end(), 1));
 }

@@ -22,9 +22,8 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
                                const StartState<Dim>* start, double dt, StepReport& rep) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const auto& list = disc.list();
   const PairGeometry<Dim> pairs = disc.pairs();
-  SourceInput<Dim> in{list, pairs, kinds, ps.velocity, ps.number_density, rho, dt};
+  SourceInput<Dim> in{pairs, kinds, ps.velocity, ps.number_density, rho, dt};
   if (start) {
     in.start_density = &start->number_density;
     in.start_divergence = &start->divergence;
@@ -32,7 +31,7 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
   source_->evaluate(in, b_);
   const bool surface_zero = surface_->all_zero();
   if (!surface_zero) {
-    SurfaceDirichletInput<Dim> surface_in{list, pairs, disc.kernels().density, kinds, ps.free_surface, ps.pressure};
+    SurfaceDirichletInput<Dim> surface_in{pairs, disc.kernels().density, kinds, ps.free_surface, ps.pressure};
     if (body_force_.squaredNorm() > 0.0) surface_in.body_force = &body_force_;
     surface_->values(surface_in, surface_value_);
   }

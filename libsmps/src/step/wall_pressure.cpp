@@ -39,13 +39,10 @@ void WallPressureModel<Dim>::fill_wall_pressure(ParticleSet<Dim>& ps, const Disc
     double sum_w = 0.0, sum_p = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
-      if (!pairs.within(laplacian, i, k, p)) continue;
-      if (ps.kind[p.j] != ParticleKind::Fluid) continue;
-      const double w = laplacian.value(p.d);
-      if (w <= 0.0) continue;
+      if (!pairs.weighted(laplacian, i, k, p) || ps.kind[p.j] != ParticleKind::Fluid) continue;
       // p_w = p_f + G . (x_w - x_f), and x_w - x_f = -r_ij here (i the wall).
-      sum_p += w * (ps.pressure[p.j] - gradient_.dot(p.r));
-      sum_w += w;
+      sum_p += p.w * (ps.pressure[p.j] - gradient_.dot(p.r));
+      sum_w += p.w;
     }
     ps.pressure[i] = sum_w > 0.0 ? std::max(0.0, sum_p / sum_w) : 0.0;
   }

@@ -7,7 +7,7 @@ namespace smps {
 template <int Dim>
 std::size_t DensityAndDistributionSurface<Dim>::detect(const SurfaceInput<Dim>& in,
                                                        std::vector<std::uint8_t>& flag) {
-  const std::size_t np = in.list.size();
+  const std::size_t np = in.pairs.list().size();
   flag.assign(np, 0);
   const double count_limit = c_.neighbor_ratio * c_.n0_neighbors;
   const double offset2 = c_.centroid_offset * c_.centroid_offset;
@@ -20,10 +20,9 @@ std::size_t DensityAndDistributionSurface<Dim>::detect(const SurfaceInput<Dim>& 
       int count = 0;
       double sw = 0.0;
       Vec<Dim> centroid = Vec<Dim>::Zero();
-      for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
+      for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
         Pair<Dim> p;
-        if (!in.pairs.within(in.density, i, k, p)) continue;
-        if (p.d >= c_.density_radius) continue;
+        if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
         ++count;
         const double w = in.density.value(p.d);
         sw += w;

@@ -6,7 +6,7 @@ namespace smps {
 
 template <int Dim>
 std::size_t DensityThresholdSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) {
-  const std::size_t np = in.list.size();
+  const std::size_t np = in.pairs.list().size();
   flag.assign(np, 0);
   std::size_t surface = 0;
 #pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)

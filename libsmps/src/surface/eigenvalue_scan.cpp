@@ -12,7 +12,7 @@ bool EigenvalueScanSurface<Dim>::scan_finds_neighbor(const SurfaceInput<Dim>& in
                                                      const Vec<Dim>& normal) const {
   const double h2 = h_ * h_;
   const double near2 = 2.0 * h2;  // (sqrt(2) h)^2
-  for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
+  for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
     const Pair<Dim> p = in.pairs.at(i, k);  // p.r = x_j - x_i
     const Vec<Dim> from_t = p.r - h_ * normal;  // x_j - T
     const double d2 = p.d * p.d;
@@ -31,7 +31,7 @@ bool EigenvalueScanSurface<Dim>::scan_finds_neighbor(const SurfaceInput<Dim>& in
 
 template <int Dim>
 std::size_t EigenvalueScanSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) {
-  const std::size_t np = in.list.size();
+  const std::size_t np = in.pairs.list().size();
   flag.assign(np, 0);
   const double coef = Dim / n0_;
   std::size_t surface = 0;
@@ -40,13 +40,11 @@ std::size_t EigenvalueScanSurface<Dim>::detect(const SurfaceInput<Dim>& in, std:
     if (in.kind[i] == ParticleKind::Dummy) continue;
     Mat<Dim> m = Mat<Dim>::Zero();
     Vec<Dim> centroid = Vec<Dim>::Zero();
-    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
+    for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
       Pair<Dim> p;
-      if (!in.pairs.within(in.density, i, k, p)) continue;
-      const double w = in.density.value(p.d);
-      if (w <= 0.0) continue;
-      m.noalias() += (w / (p.d * p.d)) * p.r * p.r.transpose();
-      centroid += w * p.r;
+      if (!in.pairs.weighted(in.density, i, k, p)) continue;
+      m.noalias() += (p.w / (p.d * p.d)) * p.r * p.r.transpose();
+      centroid += p.w * p.r;
     }
     m *= coef;
     const double lambda = Eigen::SelfAdjointEigenSolver<Mat<Dim>>(m, Eigen::EigenvaluesOnly).eigenvalues()[0];

@@ -16,12 +16,9 @@ void HydrostaticSurfacePressure<Dim>::values(const SurfaceDirichletInput<Dim>& i
   for (std::size_t i = 0; i < n; ++i) {
     if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) continue;
     Vec<Dim> centroid = Vec<Dim>::Zero();
-    for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
+    for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
       Pair<Dim> p;
-      if (!in.pairs.within(in.density, i, k, p)) continue;
-      if (in.kind[p.j] == ParticleKind::Dummy) continue;
-      const double w = in.density.value(p.d);
-      if (w > 0.0) centroid += w * p.r;
+      if (in.pairs.weighted(in.density, i, k, p) && in.kind[p.j] != ParticleKind::Dummy) centroid += p.w * p.r;
     }
     const double c = centroid.norm();
     if (!(c > 0.0)) continue;  // alone: the interface is all around

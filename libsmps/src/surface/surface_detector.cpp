@@ -20,7 +20,6 @@ std::unique_ptr<SurfaceDetector<Dim>> make_rule(const NumericsConfig& num, const
   DistributionCriteria c;
   c.neighbor_ratio = num.surface_neighbor_ratio;
   c.n0_neighbors = kernels.ref_density.neighbors;
-  c.density_radius = kernels.density.radius();
   c.centroid_offset = num.surface_centroid_offset * l0;
   if (num.surface_rule == SurfaceRule::Distribution) return std::make_unique<DistributionSurface<Dim>>(density, c);
   return std::make_unique<DensityAndDistributionSurface<Dim>>(density, c);
@@ -34,7 +33,7 @@ std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig
   std::unique_ptr<SurfaceDetector<Dim>> rule = make_rule<Dim>(num, kernels, l0);
   if (num.spray_neighbor_ratio <= 0.0) return rule;
   return std::make_unique<SprayGuardSurface<Dim>>(std::move(rule), num.spray_neighbor_ratio,
-                                                  kernels.ref_density.neighbors, kernels.density.radius());
+                                                  kernels.ref_density.neighbors);
 }
 
 template std::unique_ptr<SurfaceDetector<2>> make_surface_detector<2>(const NumericsConfig&, const KernelSet&, double);

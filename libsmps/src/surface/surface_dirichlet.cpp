@@ -34,15 +34,12 @@ class ExtrapolatedSurfacePressure final : public SurfaceDirichlet<Dim> {
       Mat<Dim> L = Mat<Dim>::Zero();
       Vec<Dim> s = Vec<Dim>::Zero(), centroid = Vec<Dim>::Zero();
       int used = 0;
-      for (std::uint32_t k = in.list.begin(i); k < in.list.end(i); ++k) {
+      for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
         Pair<Dim> p;
-        if (!in.pairs.within(in.density, i, k, p)) continue;
-        if (in.kind[p.j] == ParticleKind::Dummy) continue;
-        const double w = in.density.value(p.d);
-        if (w <= 0.0) continue;
-        L.noalias() += (w * p.r) * p.r.transpose();
-        s += (w * (in.last_pressure[p.j] - in.last_pressure[i])) * p.r;
-        centroid += w * p.r;
+        if (!in.pairs.weighted(in.density, i, k, p) || in.kind[p.j] == ParticleKind::Dummy) continue;
+        L.noalias() += (p.w * p.r) * p.r.transpose();
+        s += (p.w * (in.last_pressure[p.j] - in.last_pressure[i])) * p.r;
+        centroid += p.w * p.r;
         ++used;
       }
       // Too few neighbours to fit a gradient (spray): the interface is all

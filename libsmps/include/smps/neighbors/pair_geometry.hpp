@@ -22,15 +22,7 @@ struct Pair {
   std::uint32_t j = 0;
   Vec<Dim> r;     // x_j - x_i
   double d = 0;   // |x_j - x_i|
-};
-
-// A pair inside a kernel's support, with its weight w > 0.
-template <int Dim>
-struct WeightedPair {
-  std::uint32_t j;
-  Vec<Dim> r;  // x_j - x_i
-  double d;    // |x_j - x_i|
-  double w;    // w(d) > 0
+  double w = 0;   // the kernel's weight w(d), where weighted() or gather() filled it
 };
 
 template <int Dim>
@@ -39,10 +31,7 @@ class PairGeometry {
   PairGeometry(const NeighborList<Dim>& list, const std::vector<Vec<Dim>>& x) : list_(&list), x_(&x) {}
 
   const NeighborList<Dim>& list() const { return *list_; }
-  const std::vector<Vec<Dim>>& positions() const { return *x_; }
 
-  Vec<Dim> rij(std::size_t i, std::uint32_t k) const { return (*x_)[list_->indices()[k]] - (*x_)[i]; }
-  double dist(std::size_t i, std::uint32_t k) const { return rij(i, k).norm(); }
   Pair<Dim> at(std::size_t i, std::uint32_t k) const {
     Pair<Dim> p;
     p.j = list_->indices()[k];
@@ -60,20 +49,25 @@ class PairGeometry {
     p.d = std::sqrt(d2);  // = p.r.norm()
     return true;
   }
+  // Fills p, its weight included, and returns true where the kernel's weight
+  // is positive.
+  bool weighted(const Kernel& kernel, std::size_t i, std::uint32_t k, Pair<Dim>& p) const {
+    if (!within(kernel, i, k, p)) return false;
+    p.w = kernel.value(p.d);
+    return p.w > 0.0;
+  }
   // row <- the pairs of row i with w > 0, in list order: for an operator
   // that passes over the row more than once (`row` is the caller's, reused).
-  void gather(const Kernel& kernel, std::size_t i, std::vector<WeightedPair<Dim>>& row) const {
+  void gather(const Kernel& kernel, std::size_t i, std::vector<Pair<Dim>>& row) const {
     row.clear();
-    for (std::uint32_t k = list_->begin(i); k < list_->end(i); ++k) {
-      Pair<Dim> p;
-      if (!within(kernel, i, k, p)) continue;
-      const double w = kernel.value(p.d);
-      if (w > 0.0) row.push_back({p.j, p.r, p.d, w});
-    }
+    Pair<Dim> p;
+    for (std::uint32_t k = list_->begin(i); k < list_->end(i); ++k)
+      if (weighted(kernel, i, k, p)) row.push_back(p);
   }
+  // w(|r_ij|), 0 outside the support.
   double weight(const Kernel& kernel, std::size_t i, std::uint32_t k) const {
-    const double d2 = rij(i, k).squaredNorm();
-    return d2 > kernel.outside_squared() ? 0.0 : kernel.value(std::sqrt(d2));
+    Pair<Dim> p;
+    return weighted(kernel, i, k, p) ? p.w : 0.0;
   }
 
  private:

@@ -16,7 +16,7 @@ class MpsGradient final : public PressureGradient<Dim> {
   const char* name() const override { return "GRADIENT_MPS"; }
   // The gradient at one particle (also the symmetric gradient's fallback);
   // `row` is work space, reused.
-  Vec<Dim> at(const GradientInput<Dim>& in, std::size_t i, std::vector<WeightedPair<Dim>>& row) const;
+  Vec<Dim> at(const GradientInput<Dim>& in, std::size_t i, std::vector<Pair<Dim>>& row) const;
 
  private:
   Kernel kernel_;

@@ -16,7 +16,6 @@ namespace smps {
 // What every gradient reads.
 template <int Dim>
 struct GradientInput {
-  const NeighborList<Dim>& list;
   PairGeometry<Dim> pairs;
   const std::vector<ParticleKind>& kind;
   const std::vector<double>& pressure;
@@ -49,11 +48,11 @@ inline bool neighbor_pressure(const GradientInput<Dim>& in, std::size_t i, std::
 // i and its pressure-carrying neighbours in `row` (i's pairs within the
 // support of the gradient's kernel, PairGeometry::gather).
 template <int Dim>
-double reference_pressure(const GradientInput<Dim>& in, const std::vector<WeightedPair<Dim>>& row, std::size_t i,
+double reference_pressure(const GradientInput<Dim>& in, const std::vector<Pair<Dim>>& row, std::size_t i,
                           PressureReference reference) {
   double pm = in.pressure[i];
   if (reference == PressureReference::Own) return pm;
-  for (const WeightedPair<Dim>& p : row) {
+  for (const Pair<Dim>& p : row) {
     double pj;
     if (in.minimum_over_solved && in.kind[p.j] == ParticleKind::Dummy) continue;
     if (neighbor_pressure(in, i, p.j, p.r, pj)) pm = std::min(pm, pj);

@@ -16,7 +16,6 @@ namespace smps {
 // What every source reads, at the predicted positions and velocities.
 template <int Dim>
 struct SourceInput {
-  const NeighborList<Dim>& list;
   PairGeometry<Dim> pairs;
   const std::vector<ParticleKind>& kind;
   const std::vector<Vec<Dim>>& velocity;      // u*

@@ -12,7 +12,6 @@ namespace smps {
 struct DistributionCriteria {
   double neighbor_ratio = 0.85;  // N_i < ratio N0
   int n0_neighbors = 1;          // N0 on the perfect lattice (density kernel)
-  double density_radius = 1.0;   // m, radius within which N_i is counted
   double centroid_offset = 0.2;  // m: |sum r_ij w / sum w| above this is one-sided
 };
 

@@ -19,10 +19,10 @@ template <int Dim>
 class SprayGuardSurface final : public SurfaceDetector<Dim> {
  public:
   // rule: the scene's surface rule; the guard flags fluid particles with
-  // fewer than ratio * n0_neighbors neighbours closer than density_radius (m).
-  SprayGuardSurface(std::unique_ptr<SurfaceDetector<Dim>> rule, double ratio, int n0_neighbors,
-                    double density_radius)
-      : rule_(std::move(rule)), count_limit_(ratio * n0_neighbors), density_radius_(density_radius) {}
+  // fewer than ratio * n0_neighbors neighbours within the density kernel's
+  // radius.
+  SprayGuardSurface(std::unique_ptr<SurfaceDetector<Dim>> rule, double ratio, int n0_neighbors)
+      : rule_(std::move(rule)), count_limit_(ratio * n0_neighbors) {}
 
   std::size_t detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) override;
   const char* name() const override { return rule_->name(); }
@@ -30,7 +30,6 @@ class SprayGuardSurface final : public SurfaceDetector<Dim> {
  private:
   std::unique_ptr<SurfaceDetector<Dim>> rule_;
   double count_limit_;
-  double density_radius_;
 };
 
 extern template class SprayGuardSurface<2>;

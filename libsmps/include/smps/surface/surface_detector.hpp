@@ -15,7 +15,6 @@ namespace smps {
 // What every detector reads, at the predicted positions.
 template <int Dim>
 struct SurfaceInput {
-  const NeighborList<Dim>& list;
   PairGeometry<Dim> pairs;
   const Kernel& density;  // the density kernel
   const std::vector<ParticleKind>& kind;

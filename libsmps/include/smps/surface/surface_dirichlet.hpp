@@ -25,7 +25,6 @@ namespace smps {
 
 template <int Dim>
 struct SurfaceDirichletInput {
-  const NeighborList<Dim>& list;
   PairGeometry<Dim> pairs;
   const Kernel& density;  // the density kernel
   const std::vector<ParticleKind>& kind;
