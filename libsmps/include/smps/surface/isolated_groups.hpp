@@ -14,11 +14,14 @@ namespace smps {
 // flagged as free surface. Larger groups are left alone, so that a sealed
 // tank is reported by the solver rather than silently zeroed. `laplacian` is
 // the Laplacian kernel (its support is the PPE's connectivity); `scratch` is reused
-// between calls. Returns the number of particles flagged.
-// Work arrays of the flood fill, kept between steps.
+// between calls. Returns the number of particles flagged. The groups are
+// found by a union-find that runs on the OpenMP threads; the result does not
+// depend on their number.
+// Work arrays of the union-find, one entry a particle, kept between steps.
 struct GroupScratch {
-  std::vector<int> group;
-  std::vector<std::uint32_t> members;
+  std::vector<std::uint32_t> parent;          // a link towards the group's root (its smallest index)
+  std::vector<std::uint32_t> count;           // at a root: the group's size, bit 31 if anchored
+  std::vector<std::uint8_t> touches_flagged;  // the particle has a flagged neighbour
 };
 
 template <int Dim>
