@@ -3,6 +3,7 @@
 import json
 import math
 import os
+import statistics
 
 from . import references as ref
 from .methods import DESCRIPTIONS, METHODS
@@ -321,6 +322,17 @@ def _scaling_row(rows, n, method, solver, threads, dimension=2):
     return None
 
 
+def _speed_up(one, two):
+    """One thread's time over two threads': the median of the ratios of runs of the same round (they ran
+    side by side, see sizing.run_scaling), or the ratio of the medians for rows without per-run times."""
+    a, b = one.get("us_per_particle_step_runs"), two.get("us_per_particle_step_runs")
+    if a and b and len(a) == len(b):
+        ratios = [x / y for x, y in zip(a, b) if _ok(x) and _ok(y) and y > 0]
+        if ratios:
+            return statistics.median(ratios)
+    return one["us_per_particle_step"] / two["us_per_particle_step"]
+
+
 def _scaling_targets(data, solver="AMG_PCG"):
     """The issue's targets, each against the measured rows: met or not, with the number."""
     rows = [r for r in data.get("scaling", []) if r.get("dimension", 2) == 2]  # the issue's targets are 2D
@@ -351,7 +363,7 @@ def _scaling_targets(data, solver="AMG_PCG"):
         for n in (100_000, 1_000_000):
             one, two = _scaling_row(rows, n, m, solver, 1), _scaling_row(rows, n, m, solver, 2)
             if one and two:
-                sp = one["us_per_particle_step"] / two["us_per_particle_step"]
+                sp = _speed_up(one, two)
                 add(f"{m}: 2 threads >= 1.7x faster than 1 at {n:,}", f"{sp:.2f}x", sp >= 1.7)
     # At MPS-Basic's sizes the target is the step's, with whichever solver is fastest there.
     best = {}
@@ -522,7 +534,9 @@ def write_benchmarks_md(data, images, path):
         L += ["### The targets of the pressure-solve issue", "",
               "Against the rows above (AMG_PCG unless the row says otherwise); `met` is the plain comparison. "
               "The machine was shared while they ran (see the load average): a single core's time per "
-              "particle-step, and above all the 1-to-2-thread speed-up, carry that noise.", ""] + targets + [""]
+              "particle-step, and above all the 1-to-2-thread speed-up, carry that noise. The repeats run in "
+              "rounds, each configuration of a size once a round, and the speed-up is the median over rounds of "
+              "the one-thread over the two-thread time of the same round.", ""] + targets + [""]
     L += _img(images, "scaling", docs_dir, "scaling")
     L += _speed_against()
     prof = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "profile", "PROFILE.md")

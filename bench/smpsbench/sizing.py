@@ -129,6 +129,9 @@ def _scaling_row(n, spacing, method, solver, threads, results):
     settled = [r.run_json["settled_step_seconds"] for r in ok]
     total = _median([st["total"] for st in settled])
     row["us_per_particle_step"] = 1e6 * total / counted if counted else NAN
+    # Each repeat's own figure, in run order: the speed-up pairs a round's one- and two-thread runs.
+    row["us_per_particle_step_runs"] = [1e6 * r.run_json["settled_step_seconds"]["total"] / counted
+                                        if r in ok and counted else NAN for r in results]
     for stage in STAGES:
         row[f"us_{stage}"] = 1e6 * _median([st[stage] for st in settled]) / counted if counted else NAN
     row["ppe_iterations"] = _median([st["ppe_iterations"] for st in settled])
@@ -169,28 +172,32 @@ def run_scaling(binary, out_root, sizes, methods, solvers, thread_counts, repeat
     for n in sizes:
         s = scaling_spacing_3d(n) if three else scaling_spacing(n)
         nsteps = steps or (SCALING_STEPS_3D if three else SCALING_STEPS).get(n, 20)
+        dt = scaling_dt_3d(s) if three else scaling_dt(s)
+        overrides = [f"spacing={s:.10g}", f"numerics.max_dt={dt:.10g}",
+                     f"output.end_time={nsteps * dt:.10g}", f"output.output_interval={nsteps * dt:.10g}",
+                     "output.frame_format=NONE"]
         for sv in solvers:
             if n > SCALING_MAX.get(sv, 0):
                 continue
-            for threads in [t for t in thread_counts if t in SCALING_THREADS.get(sv, (1,))]:
-                for m in methods:
-                    results = []
-                    for rep in range(repeats):
-                        folder = f"{'d3_' if three else ''}n{n}_{m}_{sv}_t{threads}_r{rep}"
-                        out = os.path.join(out_root, "runs", "scaling", folder)
-                        dt = scaling_dt_3d(s) if three else scaling_dt(s)
-                        overrides = [f"spacing={s:.10g}", f"numerics.max_dt={dt:.10g}",
-                                     f"output.end_time={nsteps * dt:.10g}", f"output.output_interval={nsteps * dt:.10g}",
-                                     "output.frame_format=NONE"]
-                        results.append(run_smps(binary, spec, out, overrides + METHODS[m] + SCALING_SOLVERS[sv],
-                                                threads=threads, timeout=timeout))
-                    row = _scaling_row(n, s, m, sv, threads, results)
-                    row["dimension"] = dimension
-                    rows.append(row)
-                    print(f"[scaling] {dimension}D n={n} {m} {sv} {threads} thread(s): {row['status']} "
-                          f"{row['fluid'] + row['wall']} particles, {row['us_per_particle_step']:.2f} us/particle-step "
-                          f"(PPE solve {row['us_ppe_solve']:.2f}), {row['ppe_iterations']:.0f} iterations, "
-                          f"{row['peak_rss_mib']:.0f} MiB", file=log, flush=True)
+            configs = [(threads, m) for threads in thread_counts if threads in SCALING_THREADS.get(sv, (1,))
+                       for m in methods]
+            # Each round runs every configuration once, so that a load that comes and goes on this shared
+            # machine falls on the one- and the two-thread runs alike (the speed-up compares them).
+            results = {c: [] for c in configs}
+            for rep in range(repeats):
+                for threads, m in configs:
+                    folder = f"{'d3_' if three else ''}n{n}_{m}_{sv}_t{threads}_r{rep}"
+                    out = os.path.join(out_root, "runs", "scaling", folder)
+                    results[(threads, m)].append(run_smps(binary, spec, out, overrides + METHODS[m] +
+                                                          SCALING_SOLVERS[sv], threads=threads, timeout=timeout))
+            for threads, m in configs:
+                row = _scaling_row(n, s, m, sv, threads, results[(threads, m)])
+                row["dimension"] = dimension
+                rows.append(row)
+                print(f"[scaling] {dimension}D n={n} {m} {sv} {threads} thread(s): {row['status']} "
+                      f"{row['fluid'] + row['wall']} particles, {row['us_per_particle_step']:.2f} us/particle-step "
+                      f"(PPE solve {row['us_ppe_solve']:.2f}), {row['ppe_iterations']:.0f} iterations, "
+                      f"{row['peak_rss_mib']:.0f} MiB", file=log, flush=True)
     return rows
 
 
