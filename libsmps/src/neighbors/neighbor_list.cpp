@@ -108,21 +108,37 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
     });
   };
 
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] == ParticleKind::Dummy) continue;
-    std::uint32_t count = 0;
-    visit(i, [&](std::uint32_t) { ++count; });
-    offsets_[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] == ParticleKind::Dummy) continue;
-    std::uint32_t k = offsets_[i];
-    visit(i, [&](std::uint32_t j) { indices_[k++] = j; });
-    std::sort(indices_.begin() + offsets_[i], indices_.begin() + offsets_[i + 1]);
+  if (n < kParallelMinItems) {
+    // One pass, appending each row (the capacity stays from the last build):
+    // at a few thousand particles the second pass over the cells that the
+    // parallel build needs costs a tenth of a step.
+    indices_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto row = static_cast<std::ptrdiff_t>(indices_.size());
+      if (kind[i] != ParticleKind::Dummy) {
+        visit(i, [&](std::uint32_t j) { indices_.push_back(j); });
+        std::sort(indices_.begin() + row, indices_.end());
+      }
+      offsets_[i + 1] = static_cast<std::uint32_t>(indices_.size());
+    }
+  } else {
+    // Row lengths first, so that the threads write their rows in place.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kind[i] == ParticleKind::Dummy) continue;
+      std::uint32_t count = 0;
+      visit(i, [&](std::uint32_t) { ++count; });
+      offsets_[i + 1] = count;
+    }
+    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+    indices_.resize(offsets_[n]);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kind[i] == ParticleKind::Dummy) continue;
+      std::uint32_t k = offsets_[i];
+      visit(i, [&](std::uint32_t j) { indices_[k++] = j; });
+      std::sort(indices_.begin() + offsets_[i], indices_.begin() + offsets_[i + 1]);
+    }
   }
   built_at_ = x;
   seconds_ += seconds_since(t0);
