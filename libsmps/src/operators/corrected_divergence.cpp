@@ -14,9 +14,8 @@ void divergence_corrected(const PairGeometry<Dim>& pairs, const Kernel& kernel,
   const std::size_t np = list.size();
   div.assign(np, 0.0);
   const double coef = Dim / n0;
-#pragma omp parallel for schedule(static) if(np >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (kind[i] == ParticleKind::Dummy) continue;
+  parallel_for(np, [&](std::size_t i) {
+    if (kind[i] == ParticleKind::Dummy) return;
     Mat<Dim> C = Mat<Dim>::Zero(), G = Mat<Dim>::Zero();
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
@@ -28,7 +27,7 @@ void divergence_corrected(const PairGeometry<Dim>& pairs, const Kernel& kernel,
     const double mean = C.trace() / Dim;
     const bool regular = mean > 0.0 && C.determinant() >= min_det_ratio * std::pow(mean, Dim);
     div[i] = regular ? (G * C.inverse()).trace() : coef * G.trace();
-  }
+  });
 }
 
 template void divergence_corrected<2>(const PairGeometry<2>&, const Kernel&,

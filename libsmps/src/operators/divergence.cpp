@@ -12,9 +12,8 @@ void divergence_mps(const PairGeometry<Dim>& pairs, const Kernel& kernel, const 
   const std::size_t np = list.size();
   div.resize(np);
   const double coef = Dim / n0;
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (kind[i] == ParticleKind::Dummy) continue;
+  parallel_for(np, [&](std::size_t i) {
+    if (kind[i] == ParticleKind::Dummy) return;
     double s = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
@@ -22,7 +21,7 @@ void divergence_mps(const PairGeometry<Dim>& pairs, const Kernel& kernel, const 
       s += (u[p.j] - u[i]).dot(p.r) * p.w / (p.d * p.d);
     }
     div[i] = coef * s;
-  }
+  });
 }
 
 template void divergence_mps<2>(const PairGeometry<2>&, const Kernel&,

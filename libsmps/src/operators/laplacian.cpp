@@ -11,14 +11,13 @@ void laplacian_fluid(const PairGeometry<Dim>& pairs, const Kernel& kernel, const
   const std::size_t np = list.size();
   out.resize(np);
   const auto& idx = list.indices();
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (kind[i] != ParticleKind::Fluid) continue;
+  parallel_for(np, [&](std::size_t i) {
+    if (kind[i] != ParticleKind::Fluid) return;
     Vec<Dim> s = Vec<Dim>::Zero();
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
       s += pairs.weight(kernel, i, k) * (u[idx[k]] - u[i]);
     out[i] = coef * s;
-  }
+  });
 }
 
 template void laplacian_fluid<2>(const PairGeometry<2>&, const Kernel&, const std::vector<ParticleKind>&,

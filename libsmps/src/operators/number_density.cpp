@@ -9,12 +9,11 @@ void number_density(const PairGeometry<Dim>& pairs, const Kernel& kernel, std::v
   const auto& list = pairs.list();
   const std::size_t np = list.size();
   n.resize(np);
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(np) >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
+  parallel_for(np, [&](std::size_t i) {
     double s = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) s += pairs.weight(kernel, i, k);
     n[i] = s;
-  }
+  });
 }
 
 template <int Dim>

@@ -260,8 +260,7 @@ class CycleImpl final : public detail::AmgCycle {
     L.ci = a.col.data();
     L.v.resize(a.val.size());
     const std::size_t nnz = a.val.size();
-#pragma omp parallel for schedule(static) if(nnz >= kParallelMinItems)
-    for (std::size_t k = 0; k < nnz; ++k) L.v[k] = static_cast<T>(a.val[k]);
+    parallel_for(nnz, [&](std::size_t k) { L.v[k] = static_cast<T>(a.val[k]); });
     compute_inv_d(L);
     if (levels_.size() == 1) factor_coarsest();
     for (std::size_t l = 1; l < levels_.size(); ++l)
@@ -271,12 +270,10 @@ class CycleImpl final : public detail::AmgCycle {
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) override {
     auto& L = levels_.front();
     const int n = L.n;
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-    for (int i = 0; i < n; ++i) L.b[static_cast<std::size_t>(i)] = static_cast<T>(r[i]);
+    parallel_for(n, [&](int i) { L.b[static_cast<std::size_t>(i)] = static_cast<T>(r[i]); });
     cycle(0);
     z.resize(n);
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-    for (int i = 0; i < n; ++i) z[i] = static_cast<double>(L.x[static_cast<std::size_t>(i)]);
+    parallel_for(n, [&](int i) { z[i] = static_cast<double>(L.x[static_cast<std::size_t>(i)]); });
   }
 
  private:
@@ -303,8 +300,7 @@ class CycleImpl final : public detail::AmgCycle {
     const int n = L.n;
     const int threads = threads_for(static_cast<std::size_t>(n));
     L.inv_d.resize(static_cast<std::size_t>(n));
-#pragma omp parallel num_threads(threads)
-    {
+    parallel_region(threads, [&] {
       const int nt = omp_get_num_threads(), t = omp_get_thread_num();
       const int lo = chunk_begin(n, t, nt), hi = chunk_begin(n, t + 1, nt);
       for (int i = lo; i < hi; ++i) {
@@ -318,7 +314,7 @@ class CycleImpl final : public detail::AmgCycle {
         d += off;
         L.inv_d[static_cast<std::size_t>(i)] = d > 0.0 ? static_cast<T>(1.0 / d) : T(0);
       }
-    }
+    });
     L.inv_d_threads = threads;
   }
 
@@ -330,8 +326,7 @@ class CycleImpl final : public detail::AmgCycle {
     const int n = L.n;
     const int threads = threads_for(static_cast<std::size_t>(n));
     if (!zero_guess && threads > 1) L.snapshot.resize(static_cast<std::size_t>(n));
-#pragma omp parallel num_threads(threads)
-    {
+    parallel_region(threads, [&] {
       const int nt = omp_get_num_threads(), t = omp_get_thread_num();
       const int lo = chunk_begin(n, t, nt), hi = chunk_begin(n, t + 1, nt);
       T* x = L.x.data();
@@ -361,7 +356,7 @@ class CycleImpl final : public detail::AmgCycle {
       } else {
         for (int i = hi - 1; i >= lo; --i) relax(i);
       }
-    }
+    });
   }
 
   void cycle(std::size_t l) {
@@ -382,31 +377,26 @@ class CycleImpl final : public detail::AmgCycle {
       return;
     }
     sweep<true, true>(L);
-    const bool par = static_cast<std::size_t>(n) >= kParallelMinItems;
     // res = b - A x
-#pragma omp parallel for schedule(static) if(par)
-    for (int i = 0; i < n; ++i) {
+    parallel_for(n, [&](int i) {
       T s = L.b[static_cast<std::size_t>(i)];
       for (int k = L.rp[i]; k < L.rp[i + 1]; ++k) s -= L.v[static_cast<std::size_t>(k)] * L.x[static_cast<std::size_t>(L.ci[k])];
       L.res[static_cast<std::size_t>(i)] = s;
-    }
+    });
     auto& C = levels_[l + 1];
-    const int nc = C.n;
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(nc) >= kParallelMinItems)
-    for (int i = 0; i < nc; ++i) {
+    parallel_for(C.n, [&](int i) {
       T s = T(0);
       for (int k = L.r.rp[static_cast<std::size_t>(i)]; k < L.r.rp[static_cast<std::size_t>(i) + 1]; ++k)
         s += L.r.v[static_cast<std::size_t>(k)] * L.res[static_cast<std::size_t>(L.r.ci[static_cast<std::size_t>(k)])];
       C.b[static_cast<std::size_t>(i)] = s;
-    }
+    });
     cycle(l + 1);
-#pragma omp parallel for schedule(static) if(par)
-    for (int i = 0; i < n; ++i) {
+    parallel_for(n, [&](int i) {
       T s = T(0);
       for (int k = L.p.rp[static_cast<std::size_t>(i)]; k < L.p.rp[static_cast<std::size_t>(i) + 1]; ++k)
         s += L.p.v[static_cast<std::size_t>(k)] * C.x[static_cast<std::size_t>(L.p.ci[static_cast<std::size_t>(k)])];
       L.x[static_cast<std::size_t>(i)] += s;
-    }
+    });
     sweep<false, false>(L);
   }
 };
@@ -433,52 +423,40 @@ SolveStats AmgPcgSolver::solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::Ve
     x.setZero();
     return stats;
   }
-  const bool par = static_cast<std::size_t>(n) >= kParallelMinItems;
   auto run_cg = [&](int& it) {
     a.multiply(x, q_);
     r_.resize(n);
-    double rr = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rr) if(par)
-    for (int i = 0; i < n; ++i) {
+    double rr = parallel_sum(n, [&](int i) {
       r_[i] = b[i] - q_[i];
-      rr += r_[i] * r_[i];
-    }
+      return r_[i] * r_[i];
+    });
     cycle_->apply(r_, z_);
     d_ = z_;
     double rz = r_.dot(z_);
     it = 0;
     while (std::sqrt(rr) > tol_ * nb && it < max_it_) {
-      double dq = 0.0;
       q_.resize(n);
-#pragma omp parallel for schedule(static) reduction(+ : dq) if(par)
-      for (int i = 0; i < n; ++i) {
+      const double dq = parallel_sum(n, [&](int i) {
         double s = 0.0;
         for (int k = a.row_ptr[i]; k < a.row_ptr[i + 1]; ++k) s += a.val[k] * d_[a.col[k]];
         q_[i] = s;
-        dq += d_[i] * s;
-      }
+        return d_[i] * s;
+      });
       const double alpha = rz / dq;
-      rr = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rr) if(par)
-      for (int i = 0; i < n; ++i) {
+      rr = parallel_sum(n, [&](int i) {
         x[i] += alpha * d_[i];
         r_[i] -= alpha * q_[i];
-        rr += r_[i] * r_[i];
-      }
+        return r_[i] * r_[i];
+      });
       ++it;
       if (!(std::sqrt(rr) > tol_ * nb)) break;
       cycle_->apply(r_, z_);
-      double rz_new = 0.0, zq = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rz_new, zq) if(par)
-      for (int i = 0; i < n; ++i) {
-        rz_new += r_[i] * z_[i];
-        zq += z_[i] * q_[i];
-      }
+      const double rz_new = parallel_sum(n, [&](int i) { return r_[i] * z_[i]; });
+      const double zq = parallel_sum(n, [&](int i) { return z_[i] * q_[i]; });
       // Polak-Ribiere: beta = z_new . (r_new - r_old) / rz_old, r_new - r_old = -alpha q.
       const double beta = -alpha * zq / rz;
       rz = rz_new;
-#pragma omp parallel for schedule(static) if(par)
-      for (int i = 0; i < n; ++i) d_[i] = z_[i] + beta * d_[i];
+      parallel_for(n, [&](int i) { d_[i] = z_[i] + beta * d_[i]; });
     }
     return std::sqrt(rr);
   };

@@ -15,11 +15,10 @@ void CorrectedMixedSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector
   source.resize(n);
   const double rho = in.density, dt = in.dt;
   const auto& nk = *in.start_density;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     const double dev = std::max(0.0, (nk[i] - n0_) / n0_);
     source[i] = -rho / dt * divergence_[i] + gamma_ * rho / (dt * dt) * dev;
-  }
+  });
 }
 
 template class CorrectedMixedSource<2>;

@@ -9,12 +9,11 @@ namespace smps {
 
 void CsrMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   y.resize(rows);
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(rows) >= kParallelMinItems)
-  for (int i = 0; i < rows; ++i) {
+  parallel_for(rows, [&](int i) {
     double s = 0.0;
     for (int k = row_ptr[i]; k < row_ptr[i + 1]; ++k) s += val[k] * x[col[k]];
     y[i] = s;
-  }
+  });
 }
 
 bool CsrMatrix::is_symmetric(double tolerance) const {

@@ -15,13 +15,12 @@ void ErrorCompensatingSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vec
   const double rho = in.density, dt = in.dt;
   const auto& nk = *in.start_density;
   const auto& divk = *in.start_divergence;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     const double dev = (nk[i] - n0_) / n0_;
     const double alpha1 = std::abs(dev);
     const double alpha2 = std::abs(dt * divk[i]);
     source[i] = -rho / dt * divergence_[i] - alpha1 * rho / dt * divk[i] + alpha2 * rho / (dt * dt) * dev;
-  }
+  });
 }
 
 template class ErrorCompensatingSource<2>;

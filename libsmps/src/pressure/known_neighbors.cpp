@@ -9,9 +9,8 @@ void add_known_neighbor_terms(const KnownNeighbors<Dim>& in, std::vector<double>
   if (!in.surface_value && !in.dummy_gradient) return;
   const auto& list = in.pairs.list();
   const std::size_t n = in.kind.size();
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (in.kind[i] == ParticleKind::Dummy || in.surface[i]) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (in.kind[i] == ParticleKind::Dummy || in.surface[i]) return;
     double extra = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
@@ -23,7 +22,7 @@ void add_known_neighbor_terms(const KnownNeighbors<Dim>& in, std::vector<double>
       }
     }
     b[i] += in.coef * extra;
-  }
+  });
 }
 
 template void add_known_neighbor_terms<2>(const KnownNeighbors<2>&, std::vector<double>&);

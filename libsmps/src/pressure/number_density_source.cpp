@@ -9,11 +9,10 @@ void NumberDensitySource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector<
   const std::size_t n = in.number_density.size();
   source.resize(n);
   const double rho = in.density, dt = in.dt;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     const double dev = (in.number_density[i] - n0_) / n0_;
     source[i] = relaxation_ * rho / (dt * dt) * dev;
-  }
+  });
 }
 
 template class NumberDensitySource<2>;

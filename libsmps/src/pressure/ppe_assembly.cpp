@@ -56,15 +56,14 @@ void assemble_reduced(const PairGeometry<Dim>& pairs, const Kernel& laplacian, c
   const auto& list = pairs.list();
   const auto& idx = list.indices();
   // Pass 1: row lengths (diagonal + unknown neighbours), an upper bound.
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-  for (int r = 0; r < n; ++r) {
+  parallel_for(n, [&](int r) {
     const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
     int len = 1;
     Pair<Dim> p;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
       if (sys.unknown_of[idx[k]] >= 0 && pairs.within(laplacian, i, k, p)) ++len;
     A.row_ptr[static_cast<std::size_t>(r) + 1] = len;
-  }
+  });
   for (int r = 0; r < n; ++r) A.row_ptr[r + 1] += A.row_ptr[r];
   A.col.resize(static_cast<std::size_t>(A.row_ptr[n]));
   A.val.resize(static_cast<std::size_t>(A.row_ptr[n]));
@@ -128,8 +127,7 @@ void assemble_all(const PairGeometry<Dim>& pairs, const Kernel& laplacian, const
   if (write_pattern) {
     A.rows = n;
     A.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
-#pragma omp parallel for schedule(static) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-    for (int r = 0; r < n; ++r) {
+    parallel_for(n, [&](int r) {
       const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
       // (an upper bound unless list_pattern: see close_up_rows)
       int len = 1;
@@ -139,7 +137,7 @@ void assemble_all(const PairGeometry<Dim>& pairs, const Kernel& laplacian, const
             (list_pattern || (!surface[i] && !surface[idx[k]] && pairs.within(laplacian, i, k, p))))
           ++len;
       A.row_ptr[static_cast<std::size_t>(r) + 1] = len;
-    }
+    });
     for (int r = 0; r < n; ++r) A.row_ptr[r + 1] += A.row_ptr[r];
     A.col.resize(static_cast<std::size_t>(A.row_ptr[n]));
     A.val.resize(static_cast<std::size_t>(A.row_ptr[n]));

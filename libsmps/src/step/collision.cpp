@@ -9,9 +9,8 @@ void Collision<Dim>::apply(ParticleSet<Dim>& ps, const NeighborList<Dim>& list, 
   const auto& idx = list.indices();
   const std::size_t n = ps.size();
   du_.resize(n);
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != ParticleKind::Fluid) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (ps.kind[i] != ParticleKind::Fluid) return;
     Vec<Dim> du = Vec<Dim>::Zero();
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       const std::uint32_t j = idx[k];
@@ -25,7 +24,7 @@ void Collision<Dim>::apply(ParticleSet<Dim>& ps, const NeighborList<Dim>& list, 
       du -= (share * (1.0 + e) * approach) * nrm;
     }
     du_[i] = du;
-  }
+  });
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != ParticleKind::Fluid) continue;
     ps.velocity[i] += du_[i];

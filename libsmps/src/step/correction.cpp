@@ -20,13 +20,12 @@ std::size_t Correction<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<Parti
   in.dummy_gradient = extrapolation;
   in.minimum_over_solved = minimum_over_solved_;
   const std::size_t fallbacks = gradient_->evaluate(in, grad_);
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid_[i]) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (!is_fluid_[i]) return;
     const Vec<Dim> du = (-dt / rho) * grad_[i];
     ps.velocity[i] += du;
     ps.position[i] += dt * du;
-  }
+  });
   return fallbacks;
 }
 

@@ -16,8 +16,7 @@ void Prediction<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, con
                     lap_u_);
   }
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     if (ps.kind[i] == ParticleKind::Fluid) {
       Vec<Dim> a = gravity;
       if (nu > 0.0) a += nu * lap_u_[i];
@@ -26,7 +25,7 @@ void Prediction<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, con
       ps.velocity[i] = walls.velocity(ps.wall_group[i]);
     }
     ps.position[i] += dt * ps.velocity[i];
-  }
+  });
 }
 
 template class Prediction<2>;

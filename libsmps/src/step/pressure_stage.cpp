@@ -58,14 +58,13 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
   rep.ppe_residual = stats.residual;
   rep.ppe_unknowns = static_cast<std::size_t>(ppe_.matrix.rows);
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     // (the wider layouts carry surface particles as unknowns that come out 0)
     const int u = ps.free_surface[i] ? -1 : ppe_.unknown_of[i];
     double p = u >= 0 ? ppe_.solution[u] : (surface_zero || !ps.free_surface[i] ? 0.0 : surface_value_[i]);
     if (clip_negative_ && p < 0.0) p = 0.0;
     ps.pressure[i] = p;
-  }
+  });
 }
 
 template class PressureStage<2>;

@@ -15,8 +15,7 @@ void StartState<Dim>::compute(const ParticleSet<Dim>& ps, const Discretisation<D
   const std::size_t n = ps.size();
   number_density.resize(n);
   divergence.resize(n);
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     double sum_w = 0.0, div = 0.0;
     if (ps.kind[i] != ParticleKind::Dummy) {
       for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
@@ -31,7 +30,7 @@ void StartState<Dim>::compute(const ParticleSet<Dim>& ps, const Discretisation<D
     }
     number_density[i] = sum_w;
     divergence[i] = coef * div;
-  }
+  });
 }
 
 template struct StartState<2>;

@@ -33,9 +33,8 @@ void WallPressureModel<Dim>::fill_wall_pressure(ParticleSet<Dim>& ps, const Disc
   const PairGeometry<Dim> pairs = disc.pairs();
   const Kernel& laplacian = disc.kernels().laplacian;
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != ParticleKind::Wall) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (ps.kind[i] != ParticleKind::Wall) return;
     double sum_w = 0.0, sum_p = 0.0;
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
       Pair<Dim> p;
@@ -45,7 +44,7 @@ void WallPressureModel<Dim>::fill_wall_pressure(ParticleSet<Dim>& ps, const Disc
       sum_w += p.w;
     }
     ps.pressure[i] = sum_w > 0.0 ? std::max(0.0, sum_p / sum_w) : 0.0;
-  }
+  });
 }
 
 template class WallPressureModel<2>;

@@ -8,15 +8,12 @@ template <int Dim>
 std::size_t DensityThresholdSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) {
   const std::size_t np = in.pairs.list().size();
   flag.assign(np, 0);
-  std::size_t surface = 0;
-#pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (in.kind[i] == ParticleKind::Dummy) continue;
+  return parallel_sum<std::size_t>(np, [&](std::size_t i) -> std::size_t {
+    if (in.kind[i] == ParticleKind::Dummy) return 0;
     const bool on_surface = below(in.number_density[i]);
     flag[i] = on_surface ? 1 : 0;
-    surface += on_surface;
-  }
-  return surface;
+    return on_surface;
+  });
 }
 
 template class DensityThresholdSurface<2>;

@@ -12,19 +12,18 @@ void HydrostaticSurfacePressure<Dim>::values(const SurfaceDirichletInput<Dim>& i
   value.assign(n, 0.0);
   if (!in.body_force) return;  // no gravity: p = 0 on the surface
   const Vec<Dim>& rho_g = *in.body_force;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) return;
     Vec<Dim> centroid = Vec<Dim>::Zero();
     for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
       Pair<Dim> p;
       if (in.pairs.weighted(in.density, i, k, p) && in.kind[p.j] != ParticleKind::Dummy) centroid += p.w * p.r;
     }
     const double c = centroid.norm();
-    if (!(c > 0.0)) continue;  // alone: the interface is all around
+    if (!(c > 0.0)) return;  // alone: the interface is all around
     const Vec<Dim> outward = -centroid / c;
     value[i] = offset_ * std::max(0.0, -rho_g.dot(outward));
-  }
+  });
 }
 
 template class HydrostaticSurfacePressure<2>;

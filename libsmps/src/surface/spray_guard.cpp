@@ -6,21 +6,18 @@ namespace smps {
 
 template <int Dim>
 std::size_t SprayGuardSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) {
-  std::size_t surface = rule_->detect(in, flag);
+  const std::size_t surface = rule_->detect(in, flag);
   const std::size_t np = in.pairs.list().size();
-#pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (flag[i] || in.kind[i] != ParticleKind::Fluid) continue;
+  return surface + parallel_sum<std::size_t>(np, [&](std::size_t i) -> std::size_t {
+    if (flag[i] || in.kind[i] != ParticleKind::Fluid) return 0;
     int count = 0;
     Pair<Dim> p;
     for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k)
       count += in.pairs.within(in.density, i, k, p) && p.d < in.density.radius();
-    if (count < count_limit_) {
-      flag[i] = 1;
-      ++surface;
-    }
-  }
-  return surface;
+    if (count >= count_limit_) return 0;
+    flag[i] = 1;
+    return 1;
+  });
 }
 
 template class SprayGuardSurface<2>;

@@ -28,9 +28,8 @@ class ExtrapolatedSurfacePressure final : public SurfaceDirichlet<Dim> {
   void values(const SurfaceDirichletInput<Dim>& in, std::vector<double>& value) override {
     const std::size_t n = in.kind.size();
     value.assign(n, 0.0);
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) continue;
+    parallel_for(n, [&](std::size_t i) {
+      if (!in.surface[i] || in.kind[i] != ParticleKind::Fluid) return;
       Mat<Dim> L = Mat<Dim>::Zero();
       Vec<Dim> s = Vec<Dim>::Zero(), centroid = Vec<Dim>::Zero();
       int used = 0;
@@ -45,13 +44,13 @@ class ExtrapolatedSurfacePressure final : public SurfaceDirichlet<Dim> {
       // Too few neighbours to fit a gradient (spray): the interface is all
       // around, and p = 0 is right.
       const double mean = L.trace() / Dim;
-      if (used <= Dim || !(mean > 0.0) || L.determinant() < 1e-3 * std::pow(mean, Dim)) continue;
+      if (used <= Dim || !(mean > 0.0) || L.determinant() < 1e-3 * std::pow(mean, Dim)) return;
       const double c = centroid.norm();
-      if (!(c > 0.0)) continue;
+      if (!(c > 0.0)) return;
       const Vec<Dim> outward = -centroid / c;
       const Vec<Dim> grad = L.inverse() * s;
       value[i] = offset_ * std::max(0.0, -outward.dot(grad));
-    }
+    });
   }
 
  private:

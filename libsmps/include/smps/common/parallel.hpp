@@ -10,4 +10,45 @@ namespace smps {
 
 inline constexpr std::size_t kParallelMinItems = 16384;
 
+// body(i) for i in [0, n): on the OpenMP threads from kParallelMinItems items
+// on, else on the calling thread without entering the OpenMP runtime. A
+// region serialised by an if() clause still costs libgomp a futex wake on
+// every call, about 1 µs: at a few hundred particles, with one region per CG
+// iteration, that was a tenth of the step.
+template <class Index, class Body>
+void parallel_for(Index n, Body&& body) {
+  if (static_cast<std::size_t>(n) < kParallelMinItems) {
+    for (Index i = 0; i < n; ++i) body(i);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) body(i);
+}
+
+// The sum of body(i) over [0, n), threaded as parallel_for is; on one thread
+// the terms are added in index order. T: the sum's type (a count, a double).
+template <class T = double, class Index, class Body>
+T parallel_sum(Index n, Body&& body) {
+  T sum = 0;
+  if (static_cast<std::size_t>(n) < kParallelMinItems) {
+    for (Index i = 0; i < n; ++i) sum += body(i);
+    return sum;
+  }
+#pragma omp parallel for schedule(static) reduction(+ : sum)
+  for (Index i = 0; i < n; ++i) sum += body(i);
+  return sum;
+}
+
+// region() on `threads` OpenMP threads, or called directly for one (an
+// orphaned barrier or omp_get_num_threads() inside it then sees a team of one).
+template <class Region>
+void parallel_region(int threads, Region&& region) {
+  if (threads <= 1) {
+    region();
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  region();
+}
+
 }  // namespace smps
