@@ -1,5 +1,7 @@
 #include "smps/surface/isolated_groups.hpp"
 
+#include <omp.h>
+
 #include <atomic>
 
 #include "smps/common/parallel.hpp"
@@ -18,7 +20,9 @@ namespace {
 // them and cannot share the work.
 using Index = std::uint32_t;
 
-Index load(std::vector<Index>& parent, Index v) { return std::atomic_ref<Index>(parent[v]).load(std::memory_order_relaxed); }
+Index load(std::vector<Index>& parent, Index v) {
+  return std::atomic_ref<Index>(parent[v]).load(std::memory_order_relaxed);
+}
 void store(std::vector<Index>& parent, Index v, Index to) {
   std::atomic_ref<Index>(parent[v]).store(to, std::memory_order_relaxed);
 }
@@ -69,10 +73,10 @@ std::size_t release_isolated_groups(const PairGeometry<Dim>& pairs, const Kernel
   parent.resize(np);
   count.resize(np);
   touches.resize(np);
-  const bool parallel = np >= kParallelMinItems;
+  const int threads = np >= kParallelMinItems ? omp_get_max_threads() : 1;
   std::size_t released = 0;
-#pragma omp parallel if(parallel)
-  {
+  // (on one thread the worksharing loops below run orphaned, on the caller)
+  parallel_region(threads, [&] {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       parent[i] = static_cast<Index>(i);
@@ -134,7 +138,7 @@ std::size_t release_isolated_groups(const PairGeometry<Dim>& pairs, const Kernel
         ++released;
       }
     }
-  }
+  });
   return released;
 }
 
