@@ -13,8 +13,8 @@ inline constexpr std::size_t kParallelMinItems = 16384;
 // body(i) for i in [0, n): on the OpenMP threads from kParallelMinItems items
 // on, else on the calling thread without entering the OpenMP runtime. A
 // region serialised by an if() clause still costs libgomp a futex wake on
-// every call, about 1 µs: at a few hundred particles, with one region per CG
-// iteration, that was a tenth of the step.
+// every call, 2-3 µs on a shared 2-core machine: at a few hundred particles,
+// with one region per CG iteration, that was a third of the pressure solve.
 template <class Index, class Body>
 void parallel_for(Index n, Body&& body) {
   if (static_cast<std::size_t>(n) < kParallelMinItems) {
