@@ -149,8 +149,10 @@ bool NeighborList<Dim>::stale(const std::vector<Vec<Dim>>& x, double skin) const
   if (built_at_.size() != x.size()) return true;
   const double limit2 = 0.25 * skin * skin;
   bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static) if(static_cast<std::size_t>(x.size()) >= kParallelMinItems)
-  for (std::size_t i = 0; i < x.size(); ++i) moved = moved || (x[i] - built_at_[i]).squaredNorm() > limit2;
+  parallel_region(threads_for(x.size()), [&] {
+#pragma omp for reduction(|| : moved) schedule(static)
+    for (std::size_t i = 0; i < x.size(); ++i) moved = moved || (x[i] - built_at_[i]).squaredNorm() > limit2;
+  });
   return moved;
 }
 

@@ -26,13 +26,12 @@ template <int Dim>
 std::size_t MpsGradient<Dim>::evaluate(const GradientInput<Dim>& in, std::vector<Vec<Dim>>& grad) {
   const std::size_t np = in.pairs.list().size();
   grad.resize(np);
-#pragma omp parallel if(np >= kParallelMinItems)
-  {
+  parallel_region(threads_for(np), [&] {
     std::vector<Pair<Dim>> row;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < np; ++i)
       if (in.compute[i]) grad[i] = at(in, i, row);
-  }
+  });
   return 0;
 }
 

@@ -18,10 +18,9 @@ std::size_t SymmetricGradient<Dim>::evaluate(const GradientInput<Dim>& in, std::
   const std::size_t np = in.pairs.list().size();
   grad.resize(np);
   std::size_t fallbacks = 0;
-#pragma omp parallel reduction(+ : fallbacks) if(np >= kParallelMinItems)
-  {
+  parallel_region(threads_for(np), [&] {
     std::vector<Pair<Dim>> row;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) reduction(+ : fallbacks)
     for (std::size_t i = 0; i < np; ++i) {
       if (!in.compute[i]) continue;
       in.pairs.gather(kernel_, i, row);
@@ -55,7 +54,7 @@ std::size_t SymmetricGradient<Dim>::evaluate(const GradientInput<Dim>& in, std::
       else
         grad[i] = fallback_.at(in, i, row);
     }
-  }
+  });
   return fallbacks;
 }
 

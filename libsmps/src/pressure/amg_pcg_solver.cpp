@@ -47,7 +47,6 @@ void start_hypre_once() {
   });
 }
 
-int threads_for(std::size_t n) { return n >= kParallelMinItems ? omp_get_max_threads() : 1; }
 
 // Rows [lo, hi) of thread t of nt.
 inline int chunk_begin(int n, int t, int nt) {
@@ -451,8 +450,14 @@ SolveStats AmgPcgSolver::solve(CsrMatrix& a, const Eigen::VectorXd& b, Eigen::Ve
       ++it;
       if (!(std::sqrt(rr) > tol_ * nb)) break;
       cycle_->apply(r_, z_);
-      const double rz_new = parallel_sum(n, [&](int i) { return r_[i] * z_[i]; });
-      const double zq = parallel_sum(n, [&](int i) { return z_[i] * q_[i]; });
+      double rz_new = 0.0, zq = 0.0;
+      parallel_region(threads_for(static_cast<std::size_t>(n)), [&] {
+#pragma omp for schedule(static) reduction(+ : rz_new, zq)
+        for (int i = 0; i < n; ++i) {
+          rz_new += r_[i] * z_[i];
+          zq += z_[i] * q_[i];
+        }
+      });
       // Polak-Ribiere: beta = z_new . (r_new - r_old) / rz_old, r_new - r_old = -alpha q.
       const double beta = -alpha * zq / rz;
       rz = rz_new;

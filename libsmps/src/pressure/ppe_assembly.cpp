@@ -73,36 +73,38 @@ void assemble_reduced(const PairGeometry<Dim>& pairs, const Kernel& laplacian, c
   bool shorter = false;
   // Pass 2: entries, in sorted column order (list rows are sorted and the
   // unknown numbering follows particle order; the diagonal goes in place).
-#pragma omp parallel for schedule(static) reduction(|| : shorter) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-  for (int r = 0; r < n; ++r) {
-    const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
-    int pos = A.row_ptr[r];
-    int diag_pos = -1;
-    double diag = diagonal_shift;
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      const std::uint32_t j = idx[k];
-      if (kind[j] == ParticleKind::Dummy) continue;
-      Pair<Dim> p;
-      if (!pairs.weighted(laplacian, i, k, p)) continue;
-      const double a = coef * p.w;
-      diag += a;
-      const int c = sys.unknown_of[j];
-      if (c < 0) continue;  // Dirichlet neighbour: p_j = 0
-      if (diag_pos < 0 && c > r) {
-        diag_pos = pos++;
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static) reduction(|| : shorter)
+    for (int r = 0; r < n; ++r) {
+      const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
+      int pos = A.row_ptr[r];
+      int diag_pos = -1;
+      double diag = diagonal_shift;
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+        const std::uint32_t j = idx[k];
+        if (kind[j] == ParticleKind::Dummy) continue;
+        Pair<Dim> p;
+        if (!pairs.weighted(laplacian, i, k, p)) continue;
+        const double a = coef * p.w;
+        diag += a;
+        const int c = sys.unknown_of[j];
+        if (c < 0) continue;  // Dirichlet neighbour: p_j = 0
+        if (diag_pos < 0 && c > r) {
+          diag_pos = pos++;
+        }
+        A.col[static_cast<std::size_t>(pos)] = c;
+        A.val[static_cast<std::size_t>(pos)] = -a;
+        ++pos;
       }
-      A.col[static_cast<std::size_t>(pos)] = c;
-      A.val[static_cast<std::size_t>(pos)] = -a;
-      ++pos;
+      if (diag_pos < 0) diag_pos = pos++;
+      A.col[static_cast<std::size_t>(diag_pos)] = r;
+      A.val[static_cast<std::size_t>(diag_pos)] = diag;
+      sys.rhs[r] = source[i];
+      sys.solution[r] = pressure[i];
+      sys.row_fill[static_cast<std::size_t>(r)] = pos - A.row_ptr[r];
+      shorter = shorter || pos < A.row_ptr[r + 1];
     }
-    if (diag_pos < 0) diag_pos = pos++;
-    A.col[static_cast<std::size_t>(diag_pos)] = r;
-    A.val[static_cast<std::size_t>(diag_pos)] = diag;
-    sys.rhs[r] = source[i];
-    sys.solution[r] = pressure[i];
-    sys.row_fill[static_cast<std::size_t>(r)] = pos - A.row_ptr[r];
-    shorter = shorter || pos < A.row_ptr[r + 1];
-  }
+  });
   if (shorter) close_up_rows(A, sys.row_fill);
 }
 
@@ -146,37 +148,39 @@ void assemble_all(const PairGeometry<Dim>& pairs, const Kernel& laplacian, const
   sys.solution.resize(n);
   sys.row_fill.resize(static_cast<std::size_t>(n));
   bool shorter = false;
-#pragma omp parallel for schedule(static) reduction(|| : shorter) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-  for (int r = 0; r < n; ++r) {
-    const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
-    const bool on_surface = surface[i] != 0;
-    int pos = A.row_ptr[r];
-    int diag_pos = -1;
-    double diag = diagonal_shift;
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      const std::uint32_t j = idx[k];
-      if (kind[j] == ParticleKind::Dummy) continue;
-      Pair<Dim> p;
-      const double w = pairs.within(laplacian, i, k, p) ? laplacian.value(p.d) : 0.0;
-      const double a = w > 0.0 ? coef * w : 0.0;
-      if (w > 0.0) diag += a;
-      if (!has_entry(i, k, w)) continue;
-      const int c = sys.unknown_of[j];
-      if (diag_pos < 0 && c > r) diag_pos = pos++;
-      if (write_pattern) A.col[static_cast<std::size_t>(pos)] = c;
-      A.val[static_cast<std::size_t>(pos)] = (on_surface || surface[j]) ? 0.0 : -a;
-      ++pos;
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static) reduction(|| : shorter)
+    for (int r = 0; r < n; ++r) {
+      const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
+      const bool on_surface = surface[i] != 0;
+      int pos = A.row_ptr[r];
+      int diag_pos = -1;
+      double diag = diagonal_shift;
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+        const std::uint32_t j = idx[k];
+        if (kind[j] == ParticleKind::Dummy) continue;
+        Pair<Dim> p;
+        const double w = pairs.within(laplacian, i, k, p) ? laplacian.value(p.d) : 0.0;
+        const double a = w > 0.0 ? coef * w : 0.0;
+        if (w > 0.0) diag += a;
+        if (!has_entry(i, k, w)) continue;
+        const int c = sys.unknown_of[j];
+        if (diag_pos < 0 && c > r) diag_pos = pos++;
+        if (write_pattern) A.col[static_cast<std::size_t>(pos)] = c;
+        A.val[static_cast<std::size_t>(pos)] = (on_surface || surface[j]) ? 0.0 : -a;
+        ++pos;
+      }
+      if (diag_pos < 0) diag_pos = pos++;
+      // A surface row keeps the scale of its neighbours' rows (a lone particle: 1).
+      if (on_surface && !(diag > 0.0)) diag = 1.0;
+      if (write_pattern) A.col[static_cast<std::size_t>(diag_pos)] = r;
+      A.val[static_cast<std::size_t>(diag_pos)] = diag;
+      sys.rhs[r] = on_surface ? 0.0 : source[i];
+      sys.solution[r] = on_surface ? 0.0 : pressure[i];
+      sys.row_fill[static_cast<std::size_t>(r)] = pos - A.row_ptr[r];
+      shorter = shorter || pos < A.row_ptr[r + 1];
     }
-    if (diag_pos < 0) diag_pos = pos++;
-    // A surface row keeps the scale of its neighbours' rows (a lone particle: 1).
-    if (on_surface && !(diag > 0.0)) diag = 1.0;
-    if (write_pattern) A.col[static_cast<std::size_t>(diag_pos)] = r;
-    A.val[static_cast<std::size_t>(diag_pos)] = diag;
-    sys.rhs[r] = on_surface ? 0.0 : source[i];
-    sys.solution[r] = on_surface ? 0.0 : pressure[i];
-    sys.row_fill[static_cast<std::size_t>(r)] = pos - A.row_ptr[r];
-    shorter = shorter || pos < A.row_ptr[r + 1];
-  }
+  });
   if (shorter) close_up_rows(A, sys.row_fill);  // only where the pattern was just written from w
 }
 

@@ -16,13 +16,15 @@ double relative_residual(const CsrMatrix& a, const Eigen::VectorXd& b, const Eig
   // whose pages fault in).
   double rr = 0.0, bb = 0.0;
   const int n = a.rows;
-#pragma omp parallel for schedule(static) reduction(+ : rr, bb) if(static_cast<std::size_t>(n) >= kParallelMinItems)
-  for (int i = 0; i < n; ++i) {
-    double s = -b[i];
-    for (int k = a.row_ptr[i]; k < a.row_ptr[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
-    rr += s * s;
-    bb += b[i] * b[i];
-  }
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static) reduction(+ : rr, bb)
+    for (int i = 0; i < n; ++i) {
+      double s = -b[i];
+      for (int k = a.row_ptr[i]; k < a.row_ptr[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
+      rr += s * s;
+      bb += b[i] * b[i];
+    }
+  });
   const double nr = std::sqrt(rr), nb = std::sqrt(bb);
   return nb > 0.0 ? nr / nb : nr;
 }

@@ -47,34 +47,36 @@ double ParticleShifting<Dim>::apply(ParticleSet<Dim>& ps, const Discretisation<D
     }
   }
   double largest = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest) if(n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != ParticleKind::Fluid) continue;
-    Vec<Dim> grad_c = Vec<Dim>::Zero();
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      const std::uint32_t j = idx[k];
-      const Vec<Dim> r = ps.position[j] - ps.position[i];  // r_ij
-      const double d = r.norm();
-      if (d >= support || d <= 0.0) continue;
-      const double ratio = kernel_.value(d) / w_l0_;
-      const double r2 = ratio * ratio;
-      // grad_i W(|x_i - x_j|) = W'(d) (x_i - x_j) / d = -W'(d) r_ij / d
-      grad_c -= (volume_ * (1.0 + kAntiClumping * r2 * r2) * kernel_.first(d) / d) * r;
-    }
-    const double diffusion = coefficient_ * l0_ * ps.velocity[i].norm() * dt;
-    Vec<Dim> dr = -diffusion * grad_c;
-    if (near_surface_[i]) {
-      const double g = grad_c.norm();
-      if (g > 0.0) {
-        const Vec<Dim> normal = grad_c / g;
-        dr -= dr.dot(normal) * normal;
+  parallel_region(threads_for(n), [&] {
+#pragma omp for schedule(static) reduction(max : largest)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != ParticleKind::Fluid) continue;
+      Vec<Dim> grad_c = Vec<Dim>::Zero();
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+        const std::uint32_t j = idx[k];
+        const Vec<Dim> r = ps.position[j] - ps.position[i];  // r_ij
+        const double d = r.norm();
+        if (d >= support || d <= 0.0) continue;
+        const double ratio = kernel_.value(d) / w_l0_;
+        const double r2 = ratio * ratio;
+        // grad_i W(|x_i - x_j|) = W'(d) (x_i - x_j) / d = -W'(d) r_ij / d
+        grad_c -= (volume_ * (1.0 + kAntiClumping * r2 * r2) * kernel_.first(d) / d) * r;
       }
+      const double diffusion = coefficient_ * l0_ * ps.velocity[i].norm() * dt;
+      Vec<Dim> dr = -diffusion * grad_c;
+      if (near_surface_[i]) {
+        const double g = grad_c.norm();
+        if (g > 0.0) {
+          const Vec<Dim> normal = grad_c / g;
+          dr -= dr.dot(normal) * normal;
+        }
+      }
+      const double len = dr.norm();
+      if (len > max_shift_) dr *= max_shift_ / len;
+      shift_[i] = dr;
+      largest = std::max(largest, std::min(len, max_shift_));
     }
-    const double len = dr.norm();
-    if (len > max_shift_) dr *= max_shift_ / len;
-    shift_[i] = dr;
-    largest = std::max(largest, std::min(len, max_shift_));
-  }
+  });
   for (std::size_t i = 0; i < n; ++i)
     if (ps.kind[i] == ParticleKind::Fluid) ps.position[i] += shift_[i];
   return largest;

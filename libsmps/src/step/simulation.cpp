@@ -354,15 +354,17 @@ double Simulation<Dim>::min_pair_distance() const {
   const auto& list = impl_->disc.list();
   const auto& idx = list.indices();
   double m2 = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(min : m2) schedule(static) if(ps.size() >= kParallelMinItems)
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] != ParticleKind::Fluid) continue;
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      const std::uint32_t j = idx[k];
-      if (ps.kind[j] == ParticleKind::Dummy) continue;
-      m2 = std::min(m2, (ps.position[j] - ps.position[i]).squaredNorm());
+  parallel_region(threads_for(ps.size()), [&] {
+#pragma omp for reduction(min : m2) schedule(static)
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != ParticleKind::Fluid) continue;
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+        const std::uint32_t j = idx[k];
+        if (ps.kind[j] == ParticleKind::Dummy) continue;
+        m2 = std::min(m2, (ps.position[j] - ps.position[i]).squaredNorm());
+      }
     }
-  }
+  });
   return std::sqrt(m2) / impl_->setup.spacing;
 }
 

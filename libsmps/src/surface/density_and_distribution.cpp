@@ -12,27 +12,29 @@ std::size_t DensityAndDistributionSurface<Dim>::detect(const SurfaceInput<Dim>& 
   const double count_limit = c_.neighbor_ratio * c_.n0_neighbors;
   const double offset2 = c_.centroid_offset * c_.centroid_offset;
   std::size_t surface = 0;
-#pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (in.kind[i] == ParticleKind::Dummy) continue;
-    bool on_surface = density_.below(in.number_density[i]);
-    if (!on_surface && in.kind[i] == ParticleKind::Fluid) {
-      int count = 0;
-      double sw = 0.0;
-      Vec<Dim> centroid = Vec<Dim>::Zero();
-      for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
-        Pair<Dim> p;
-        if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
-        ++count;
-        const double w = in.density.value(p.d);
-        sw += w;
-        centroid += w * p.r;
+  parallel_region(threads_for(np), [&] {
+#pragma omp for schedule(static) reduction(+ : surface)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (in.kind[i] == ParticleKind::Dummy) continue;
+      bool on_surface = density_.below(in.number_density[i]);
+      if (!on_surface && in.kind[i] == ParticleKind::Fluid) {
+        int count = 0;
+        double sw = 0.0;
+        Vec<Dim> centroid = Vec<Dim>::Zero();
+        for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
+          Pair<Dim> p;
+          if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
+          ++count;
+          const double w = in.density.value(p.d);
+          sw += w;
+          centroid += w * p.r;
+        }
+        on_surface = count < count_limit || (sw > 0.0 && (centroid / sw).squaredNorm() > offset2);
       }
-      on_surface = count < count_limit || (sw > 0.0 && (centroid / sw).squaredNorm() > offset2);
+      flag[i] = on_surface ? 1 : 0;
+      surface += on_surface;
     }
-    flag[i] = on_surface ? 1 : 0;
-    surface += on_surface;
-  }
+  });
   return surface;
 }
 

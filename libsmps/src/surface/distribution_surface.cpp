@@ -10,27 +10,29 @@ std::size_t DistributionSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::v
   flag.assign(np, 0);
   const double offset2 = c_.centroid_offset * c_.centroid_offset;
   std::size_t surface = 0;
-#pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (in.kind[i] == ParticleKind::Dummy) continue;
-    bool on_surface;
-    if (in.kind[i] == ParticleKind::Wall) {
-      on_surface = wall_density_.below(in.number_density[i]);
-    } else {
-      double sw = 0.0;
-      Vec<Dim> centroid = Vec<Dim>::Zero();
-      for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
-        Pair<Dim> p;
-        if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
-        const double w = in.density.value(p.d);
-        sw += w;
-        centroid += w * p.r;
+  parallel_region(threads_for(np), [&] {
+#pragma omp for schedule(static) reduction(+ : surface)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (in.kind[i] == ParticleKind::Dummy) continue;
+      bool on_surface;
+      if (in.kind[i] == ParticleKind::Wall) {
+        on_surface = wall_density_.below(in.number_density[i]);
+      } else {
+        double sw = 0.0;
+        Vec<Dim> centroid = Vec<Dim>::Zero();
+        for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
+          Pair<Dim> p;
+          if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
+          const double w = in.density.value(p.d);
+          sw += w;
+          centroid += w * p.r;
+        }
+        on_surface = !(sw > 0.0) || (centroid / sw).squaredNorm() > offset2;
       }
-      on_surface = !(sw > 0.0) || (centroid / sw).squaredNorm() > offset2;
+      flag[i] = on_surface ? 1 : 0;
+      surface += on_surface;
     }
-    flag[i] = on_surface ? 1 : 0;
-    surface += on_surface;
-  }
+  });
   return surface;
 }
 

@@ -35,27 +35,29 @@ std::size_t EigenvalueScanSurface<Dim>::detect(const SurfaceInput<Dim>& in, std:
   flag.assign(np, 0);
   const double coef = Dim / n0_;
   std::size_t surface = 0;
-#pragma omp parallel for schedule(static) reduction(+ : surface) if(np >= kParallelMinItems)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (in.kind[i] == ParticleKind::Dummy) continue;
-    Mat<Dim> m = Mat<Dim>::Zero();
-    Vec<Dim> centroid = Vec<Dim>::Zero();
-    for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
-      Pair<Dim> p;
-      if (!in.pairs.weighted(in.density, i, k, p)) continue;
-      m.noalias() += (p.w / (p.d * p.d)) * p.r * p.r.transpose();
-      centroid += p.w * p.r;
+  parallel_region(threads_for(np), [&] {
+#pragma omp for schedule(static) reduction(+ : surface)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (in.kind[i] == ParticleKind::Dummy) continue;
+      Mat<Dim> m = Mat<Dim>::Zero();
+      Vec<Dim> centroid = Vec<Dim>::Zero();
+      for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
+        Pair<Dim> p;
+        if (!in.pairs.weighted(in.density, i, k, p)) continue;
+        m.noalias() += (p.w / (p.d * p.d)) * p.r * p.r.transpose();
+        centroid += p.w * p.r;
+      }
+      m *= coef;
+      const double lambda = Eigen::SelfAdjointEigenSolver<Mat<Dim>>(m, Eigen::EigenvaluesOnly).eigenvalues()[0];
+      bool on_surface = lambda <= kSurfaceLambda;
+      if (!on_surface && lambda <= kInteriorLambda) {
+        const double c = centroid.norm();
+        on_surface = c > 0.0 && !scan_finds_neighbor(in, i, -centroid / c);
+      }
+      flag[i] = on_surface ? 1 : 0;
+      surface += on_surface;
     }
-    m *= coef;
-    const double lambda = Eigen::SelfAdjointEigenSolver<Mat<Dim>>(m, Eigen::EigenvaluesOnly).eigenvalues()[0];
-    bool on_surface = lambda <= kSurfaceLambda;
-    if (!on_surface && lambda <= kInteriorLambda) {
-      const double c = centroid.norm();
-      on_surface = c > 0.0 && !scan_finds_neighbor(in, i, -centroid / c);
-    }
-    flag[i] = on_surface ? 1 : 0;
-    surface += on_surface;
-  }
+  });
   return surface;
 }
 

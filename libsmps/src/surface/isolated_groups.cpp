@@ -1,7 +1,5 @@
 #include "smps/surface/isolated_groups.hpp"
 
-#include <omp.h>
-
 #include <atomic>
 
 #include "smps/common/parallel.hpp"
@@ -73,10 +71,9 @@ std::size_t release_isolated_groups(const PairGeometry<Dim>& pairs, const Kernel
   parent.resize(np);
   count.resize(np);
   touches.resize(np);
-  const int threads = np >= kParallelMinItems ? omp_get_max_threads() : 1;
   std::size_t released = 0;
   // (on one thread the worksharing loops below run orphaned, on the caller)
-  parallel_region(threads, [&] {
+  parallel_region(threads_for(np), [&] {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       parent[i] = static_cast<Index>(i);

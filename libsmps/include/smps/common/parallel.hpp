@@ -4,11 +4,17 @@
 // parallel region costs when a core is busy with another process: then every
 // barrier waits a scheduler time slice for the descheduled thread, and a step
 // with twenty regions (and one per CG iteration) slows down a hundredfold.
+#include <omp.h>
+
 #include <cstddef>
 
 namespace smps {
 
 inline constexpr std::size_t kParallelMinItems = 16384;
+
+// The OpenMP threads a loop over n items runs on: all of them from
+// kParallelMinItems on, else one.
+inline int threads_for(std::size_t n) { return n >= kParallelMinItems ? omp_get_max_threads() : 1; }
 
 // body(i) for i in [0, n): on the OpenMP threads from kParallelMinItems items
 // on, else on the calling thread without entering the OpenMP runtime. A
