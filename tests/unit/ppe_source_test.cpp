@@ -5,13 +5,17 @@
 #include "smps/operators/number_density.hpp"
 #include "smps/pressure/ppe_source.hpp"
 #include "smps/step/start_state.hpp"
+#include "smps/operators/kernel_set.hpp"
 #include "tank_fixture.hpp"
 
 using namespace smps;
 using smps::testing::Tank;
 
 namespace {
-std::vector<double> source_of(PpeSource kind, Tank& t, double dt) {
+// `start_error`: (n^k - n0) / n0 to impose on chosen particles, after the
+// start state has been computed from the lattice.
+std::vector<double> source_of(PpeSource kind, Tank& t, double dt,
+                              const std::vector<std::pair<std::size_t, double>>& start_error = {}) {
   NumericsConfig num = t.setup.numerics;
   num.ppe_source = kind;
   auto source = make_ppe_source<2>(num, t.disc.kernels());
@@ -19,6 +23,8 @@ std::vector<double> source_of(PpeSource kind, Tank& t, double dt) {
   number_density(t.disc.pairs(), t.disc.kernels().density, n);
   StartState<2> start;
   start.compute(t.ps, t.disc);
+  const double n0 = t.disc.kernels().ref_density.n0;
+  for (const auto& [i, e] : start_error) start.number_density[i] = n0 * (1.0 + e);
   SourceInput<2> in{t.disc.pairs(), t.ps.kind, t.ps.velocity, n, Tank::kRho, dt};
   in.start_density = &start.number_density;
   in.start_divergence = &start.divergence;
@@ -62,5 +68,32 @@ TEST(PpeSource, DivergenceSourcesSeeACompression) {
       if (x[0] < 0.05 || x[0] > 0.15 || x[1] < 0.05 || x[1] > 0.15) continue;  // away from walls and surface
       EXPECT_NEAR(b[i], expected, 1e-9 * expected) << to_string(kind);
     }
+  }
+}
+
+TEST(PpeSource, MixedDensityTermActsOnBothSigns) {
+  // At rest div u* = 0 inside, so a mixed source is its density term alone,
+  // gamma (rho / dt^2) (n^k - n0) / n0, with the sign of the error: a deficit
+  // pulls as a surplus pushes (Tanaka and Masunaga 2010). A term clamped to
+  // compression switches a whole lattice row on and off at once (see
+  // corrected_mixed_source.hpp). e = 1e-3 gives 5e4 Pa/m^2 at gamma 0.05,
+  // dt = 1 ms; the rounding of the lattice's own terms (1e-3 Pa/m^2, the
+  // test above) is 1e-8 of it.
+  const double dt = 1e-3, e = 1e-3, gamma = 0.05;
+  for (PpeSource kind : {PpeSource::MixedDivergence, PpeSource::MixedCorrected}) {
+    Tank t;
+    t.setup.numerics.mixed_source_gamma = gamma;
+    std::size_t a = t.ps.size(), b = t.ps.size();
+    for (std::size_t i = 0; i < t.ps.size(); ++i) {
+      const auto& x = t.ps.position[i];
+      if (t.ps.kind[i] != ParticleKind::Fluid || x[0] < 0.05 || x[1] < 0.05 || x[1] > 0.1) continue;
+      if (a == t.ps.size()) a = i;
+      else if (b == t.ps.size() && (t.ps.position[a] - x).norm() > 0.05) b = i;
+    }
+    ASSERT_LT(b, t.ps.size());
+    const auto src = source_of(kind, t, dt, {{a, e}, {b, -e}});
+    const double expected = gamma * Tank::kRho / (dt * dt) * e;
+    EXPECT_NEAR(src[a], expected, 1e-6 * expected) << to_string(kind);
+    EXPECT_NEAR(src[b], -expected, 1e-6 * expected) << to_string(kind);
   }
 }

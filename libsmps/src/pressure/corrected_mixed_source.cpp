@@ -1,6 +1,5 @@
 #include "smps/pressure/corrected_mixed_source.hpp"
 
-#include <algorithm>
 
 #include "smps/common/parallel.hpp"
 #include "smps/operators/corrected_divergence.hpp"
@@ -16,7 +15,7 @@ void CorrectedMixedSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector
   const double rho = in.density, dt = in.dt;
   const auto& nk = *in.start_density;
   parallel_for(n, [&](std::size_t i) {
-    const double dev = std::max(0.0, (nk[i] - n0_) / n0_);
+    const double dev = (nk[i] - n0_) / n0_;
     source[i] = -rho / dt * divergence_[i] + gamma_ * rho / (dt * dt) * dev;
   });
 }

@@ -3,19 +3,19 @@
 // 4279-4290) with the first-order corrected divergence
 // (operators/corrected_divergence.hpp):
 //   b_i = -(rho / dt) <div u*>_i + gamma (rho / dt^2) e_i,
-//   e_i = max(0, (n^k_i - n0) / n0).
+//   e_i = (n^k_i - n0) / n0.
 // The corrected divergence is exact for a linear velocity on any particle
 // distribution, so a strained lattice (a linear flow) no longer reads as
 // compression: the standard divergence turns that strain into a source of
 // the same order as the true one.
-// The clamp to compression keeps the density term from acting on the deficit of
-// number density that a truncated kernel gives every particle within re of
-// a free surface (about 0.8 % of n0 in the second row of a flat surface at
-// rest: gamma 0.05 at dt = 1 ms, l0 = 0.0125 m turns it into a source of
-// 4e5 Pa/m^2, half the rho g / l0 a hydrostatic column carries), as
-// implicit incompressible SPH clamps the density error of the free surface
-// to compression (Ihmsen, Cornelis, Solenthaler, Horvath and Teschner 2014,
-// IEEE Trans. Vis. Comput. Graph. 20, 426-435).
+// The density term acts on both signs, as Tanaka and Masunaga write it.
+// Clamped to compression (e_i = max(0, .), as implicit incompressible SPH
+// clamps it: Ihmsen et al. 2014), it switches on and off at once for a whole
+// row of a lattice at rest, whose particles share one state: in the tank at
+// rest (H/20, gamma 0.05, DISTRIBUTION surface rule) the pressure fell to a
+// third of hydrostatic in one step and overshot to 1.6 times in the next,
+// every few steps, and the RMS pressure error was 0.198 of rho g H at H/40;
+// the two-sided term gives 0.0099 (bench/techniques.py, +mixed-corrected).
 #include "smps/pressure/ppe_source.hpp"
 
 namespace smps {
