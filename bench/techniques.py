@@ -1,15 +1,16 @@
 #!/usr/bin/python3
 """What each technique buys: SMPS as the paper writes it plus one named option at a time, side by side with MPS,
-SMPS and the recommended preset, on the benchmark's error cases and on two runs of survival. Writes
+SMPS and the recommended preset, on the benchmark's error cases and on three runs of survival. Writes
 docs/TECHNIQUES.md and OUT/techniques.json.
 
-  bench/techniques.py                       # about 25 min on 2 cores (two runs side by side)
+  bench/techniques.py                       # about 35 min on 2 cores (two runs side by side)
   bench/techniques.py --part errors         # only the error table
   bench/techniques.py --report-only         # rewrite the page from OUT/techniques.json
 
 Errors: the benchmark's own norms (bench/smpsbench/cases.py) at one resolution per case. Survival: the dam break
-as shipped (2 s, L/25) and the hydrostatic tank at H/20 held for 5,000 steps of 1 ms, with the kinetic energy
-against the issue's bound of 1e-4 of rho g H^2 W / 2."""
+as shipped (2 s, L/25); the hydrostatic tank at H/20 held for 5,000 steps of 1 ms, with the kinetic energy
+against the issue's bound of 1e-4 of rho g H^2 W / 2; the rotating patch with its negative pressure kept, to
+t = 5 s, with the time its kinetic energy leaves 5 % of KE(0)."""
 
 import argparse
 import concurrent.futures
@@ -57,6 +58,10 @@ TECHNIQUES = {
     "+divergence-free+distribution": BASE + DIVERGENCE_FREE + ["numerics.surface_rule=DISTRIBUTION"],
     "SMPS_PLUS+divergence-free+distribution": ["numerics.method=SMPS_PLUS"] + DIVERGENCE_FREE
     + ["numerics.surface_rule=DISTRIBUTION"],
+    # The same with the gradients subtracting p_i: the combination that keeps
+    # the rotating patch's tension longest.
+    "SMPS_PLUS+own-reference+divergence-free+distribution": ["numerics.method=SMPS_PLUS"] + DIVERGENCE_FREE
+    + ["numerics.surface_rule=DISTRIBUTION", "numerics.gradient_reference=REFERENCE_OWN"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
@@ -72,7 +77,13 @@ SURVIVAL = {
     "tank H/20, 5,000 steps of 1 ms": ("hydrostatic.pbtxt", ["spacing=0.025", "numerics.max_dt=0.001",
                                                             "output.end_time=5", "output.output_interval=0.05",
                                                             "output.frame_format=NONE"]),
+    # Inviscid and without gravity: kinetic energy is conserved exactly, and
+    # the issue asks for it within 5 % to t = 5 s.
+    "rotating patch, negative pressure kept, 5 s": ("rotating_patch.pbtxt", [
+        "numerics.clip_negative_pressure=false", "output.end_time=5", "output.output_interval=0.01",
+        "output.frame_format=NONE"]),
 }
+PATCH_KE_TOLERANCE = 0.05
 
 
 def overrides_of(column):
@@ -91,7 +102,7 @@ def error_run(binary, out, case_name, spacing, column):
 
 def survival_run(binary, out, title, column):
     scene, sets = SURVIVAL[title]
-    name = "dam" if scene.startswith("dam") else "tank"
+    name = "dam" if scene.startswith("dam") else "patch" if scene.startswith("rotating") else "tank"
     run_dir = os.path.join(out, "runs", "survival", f"{name}_{column}")
     result = run_smps(binary, os.path.join(REPO, "scenes", scene), run_dir, sets + overrides_of(column),
                       threads=1, timeout=3600)
@@ -99,9 +110,16 @@ def survival_run(binary, out, title, column):
     p = result.column("pressure_rms_error")
     late = [x for x in p[len(p) // 2:] if math.isfinite(x)]
     rj = result.run_json or {}
+    # The patch: the first output with |KE / KE(0) - 1| above the tolerance (None: never).
+    times, ke_all = result.column("time"), result.column("kinetic_energy")
+    ke_left = next((t for t, k in zip(times, ke_all)
+                    if not (math.isfinite(k) and abs(k / ke_all[0] - 1.0) <= PATCH_KE_TOLERANCE)), None) \
+        if ke_all and ke_all[0] > 0 else None
     return {"case": title, "column": column, "status": result.status, "reason": result.reason,
             "sim_time": rj.get("sim_time"), "removed": (rj.get("particles") or {}).get("removed"),
-            "ke_max": max(ke) if ke else None, "p_rms_late": sum(late) / len(late) if late else None}
+            "ke_max": max(ke) if ke else None, "p_rms_late": sum(late) / len(late) if late else None,
+            "ke_ratio_max": max(ke) / ke_all[0] if ke and ke_all and ke_all[0] > 0 else None,
+            "ke_leaves_tolerance": ke_left}
 
 
 def run_all(binary, out, part):
@@ -162,7 +180,9 @@ def write_page(data, path):
         L.append(f"| {col} | " + " | ".join(cells) + " |")
     L += ["", "## Survival", "",
           f"The tank's kinetic-energy bound is 1e-4 of rho g H² W / 2 = {KE_BOUND:.3g} J per metre (the issue's); "
-          "its pressure error is the time mean over the second half of the run.", ""]
+          "its pressure error is the time mean over the second half of the run. The rotating patch is inviscid and "
+          f"without gravity, so its kinetic energy is conserved exactly; the issue asks for it within "
+          f"{PATCH_KE_TOLERANCE:.0%} to t = 5 s.", ""]
     titles = list(SURVIVAL)
     L.append("| column | " + " | ".join(titles) + " |")
     L.append("| --- |" + " --- |" * len(titles))
@@ -177,6 +197,10 @@ def write_page(data, path):
             head = "completed" if r["status"] == "completed" else f"{r['status']} at {fmt(r['sim_time'])} s"
             if t.startswith("dam"):
                 cells.append(f"{head}, {r['removed']} removed")
+            elif t.startswith("rotating"):
+                kept = (f"to t = {fmt(r['ke_leaves_tolerance'])} s" if r.get("ke_leaves_tolerance") is not None
+                        else "throughout" if r["status"] == "completed" else "until it failed")
+                cells.append(f"{head}; KE within {PATCH_KE_TOLERANCE:.0%} {kept}; KE max {fmt(r.get('ke_ratio_max'))} KE(0)")
             else:
                 cells.append(f"{head}; KE max {fmt(r['ke_max'])} J/m; p RMS {fmt(r['p_rms_late'], '.2%')}")
         L.append(f"| {col} | " + " | ".join(cells) + " |")
