@@ -3,7 +3,7 @@
 SMPS and the recommended preset, on the benchmark's error cases and on three runs of survival. Writes
 docs/TECHNIQUES.md and OUT/techniques.json.
 
-  bench/techniques.py                       # about 35 min on 2 cores (two runs side by side)
+  bench/techniques.py                       # about 15 min on 2 cores (two runs side by side)
   bench/techniques.py --part errors         # only the error table
   bench/techniques.py --report-only         # rewrite the page from OUT/techniques.json
 
