@@ -200,7 +200,8 @@ def write_page(data, path):
             elif t.startswith("rotating"):
                 kept = (f"to t = {fmt(r['ke_leaves_tolerance'])} s" if r.get("ke_leaves_tolerance") is not None
                         else "throughout" if r["status"] == "completed" else "until it failed")
-                cells.append(f"{head}; KE within {PATCH_KE_TOLERANCE:.0%} {kept}; KE max {fmt(r.get('ke_ratio_max'))} KE(0)")
+                cells.append(f"{head}; KE within {PATCH_KE_TOLERANCE:.0%} {kept}; "
+                             f"KE max {fmt(r.get('ke_ratio_max'))} KE(0)")
             else:
                 cells.append(f"{head}; KE max {fmt(r['ke_max'])} J/m; p RMS {fmt(r['p_rms_late'], '.2%')}")
         L.append(f"| {col} | " + " | ".join(cells) + " |")

@@ -2,10 +2,10 @@
 // divergence-based ones see a uniform compression as a positive source.
 #include <gtest/gtest.h>
 
+#include "smps/operators/kernel_set.hpp"
 #include "smps/operators/number_density.hpp"
 #include "smps/pressure/ppe_source.hpp"
 #include "smps/step/start_state.hpp"
-#include "smps/operators/kernel_set.hpp"
 #include "tank_fixture.hpp"
 
 using namespace smps;
@@ -78,17 +78,18 @@ TEST(PpeSource, MixedDensityTermActsOnBothSigns) {
   // compression switches a whole lattice row on and off at once (see
   // corrected_mixed_source.hpp). e = 1e-3 gives 5e4 Pa/m^2 at gamma 0.05,
   // dt = 1 ms; the rounding of the lattice's own terms (1e-3 Pa/m^2, the
-  // test above) is 1e-8 of it.
+  // test above) is 2e-8 of it.
   const double dt = 1e-3, e = 1e-3, gamma = 0.05;
   for (PpeSource kind : {PpeSource::MixedDivergence, PpeSource::MixedCorrected}) {
     Tank t;
     t.setup.numerics.mixed_source_gamma = gamma;
+    // Two particles inside (a full neighbourhood for every kernel).
     std::size_t a = t.ps.size(), b = t.ps.size();
     for (std::size_t i = 0; i < t.ps.size(); ++i) {
       const auto& x = t.ps.position[i];
       if (t.ps.kind[i] != ParticleKind::Fluid || x[0] < 0.05 || x[1] < 0.05 || x[1] > 0.1) continue;
       if (a == t.ps.size()) a = i;
-      else if (b == t.ps.size() && (t.ps.position[a] - x).norm() > 0.05) b = i;
+      else if (b == t.ps.size()) b = i;
     }
     ASSERT_LT(b, t.ps.size());
     const auto src = source_of(kind, t, dt, {{a, e}, {b, -e}});

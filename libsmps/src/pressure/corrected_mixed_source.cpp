@@ -1,6 +1,5 @@
 #include "smps/pressure/corrected_mixed_source.hpp"
 
-
 #include "smps/common/parallel.hpp"
 #include "smps/operators/corrected_divergence.hpp"
 

@@ -11,11 +11,12 @@
 // The density term acts on both signs, as Tanaka and Masunaga write it.
 // Clamped to compression (e_i = max(0, .), as implicit incompressible SPH
 // clamps it: Ihmsen et al. 2014), it switches on and off at once for a whole
-// row of a lattice at rest, whose particles share one state: in the tank at
-// rest (H/20, gamma 0.05, DISTRIBUTION surface rule) the pressure fell to a
-// third of hydrostatic in one step and overshot to 1.6 times in the next,
-// every few steps, and the RMS pressure error was 0.198 of rho g H at H/40;
-// the two-sided term gives 0.0099 (bench/techniques.py, +mixed-corrected).
+// row of a lattice at rest, whose particles share one state. In the tank at
+// rest (H/20, gamma 0.05, DISTRIBUTION surface rule) the pressure then fell
+// to a third of hydrostatic in one step and overshot to 1.6 times in the
+// next, every few steps; in bench/techniques.py's +mixed-corrected column
+// (H/40) the RMS pressure error was 0.198 of rho g H clamped, 0.0099
+// two-sided.
 #include "smps/pressure/ppe_source.hpp"
 
 namespace smps {
