@@ -72,14 +72,15 @@ ERROR_RUNS = [("elliptic_drop", 0.025), ("hydrostatic", 0.0125), ("dam_break", c
 
 HYDRO_H, HYDRO_W, RHO, G = 0.5, 0.5, 1000.0, 9.81
 KE_BOUND = 1e-4 * 0.5 * RHO * G * HYDRO_H**2 * HYDRO_W  # J per metre: the issue's bound for the tank at rest
+# title: (kind, scene, settings); the kind names the run folders and picks each cell's figures.
 SURVIVAL = {
-    "dam break, 2 s (scene as shipped, L/25)": ("dam_break.pbtxt", ["output.frame_format=NONE"]),
-    "tank H/20, 5,000 steps of 1 ms": ("hydrostatic.pbtxt", ["spacing=0.025", "numerics.max_dt=0.001",
-                                                            "output.end_time=5", "output.output_interval=0.05",
-                                                            "output.frame_format=NONE"]),
+    "dam break, 2 s (scene as shipped, L/25)": ("dam", "dam_break.pbtxt", ["output.frame_format=NONE"]),
+    "tank H/20, 5,000 steps of 1 ms": ("tank", "hydrostatic.pbtxt", [
+        "spacing=0.025", "numerics.max_dt=0.001", "output.end_time=5", "output.output_interval=0.05",
+        "output.frame_format=NONE"]),
     # Inviscid and without gravity: kinetic energy is conserved exactly, and
     # the issue asks for it within 5 % to t = 5 s.
-    "rotating patch, negative pressure kept, 5 s": ("rotating_patch.pbtxt", [
+    "rotating patch, negative pressure kept, 5 s": ("patch", "rotating_patch.pbtxt", [
         "numerics.clip_negative_pressure=false", "output.end_time=5", "output.output_interval=0.01",
         "output.frame_format=NONE"]),
 }
@@ -101,17 +102,16 @@ def error_run(binary, out, case_name, spacing, column):
 
 
 def survival_run(binary, out, title, column):
-    scene, sets = SURVIVAL[title]
-    name = "dam" if scene.startswith("dam") else "patch" if scene.startswith("rotating") else "tank"
-    run_dir = os.path.join(out, "runs", "survival", f"{name}_{column}")
+    kind, scene, sets = SURVIVAL[title]
+    run_dir = os.path.join(out, "runs", "survival", f"{kind}_{column}")
     result = run_smps(binary, os.path.join(REPO, "scenes", scene), run_dir, sets + overrides_of(column),
                       threads=1, timeout=3600)
-    ke = [k for k in result.column("kinetic_energy") if math.isfinite(k)]
+    times, ke_all = result.column("time"), result.column("kinetic_energy")
+    ke = [k for k in ke_all if math.isfinite(k)]
     p = result.column("pressure_rms_error")
     late = [x for x in p[len(p) // 2:] if math.isfinite(x)]
     rj = result.run_json or {}
     # The patch: the first output with |KE / KE(0) - 1| above the tolerance (None: never).
-    times, ke_all = result.column("time"), result.column("kinetic_energy")
     ke_left = next((t for t, k in zip(times, ke_all)
                     if not (math.isfinite(k) and abs(k / ke_all[0] - 1.0) <= PATCH_KE_TOLERANCE)), None) \
         if ke_all and ke_all[0] > 0 else None
@@ -195,9 +195,10 @@ def write_page(data, path):
                 cells.append("not run")
                 continue
             head = "completed" if r["status"] == "completed" else f"{r['status']} at {fmt(r['sim_time'])} s"
-            if t.startswith("dam"):
+            kind = SURVIVAL[t][0]
+            if kind == "dam":
                 cells.append(f"{head}, {r['removed']} removed")
-            elif t.startswith("rotating"):
+            elif kind == "patch":
                 kept = (f"to t = {fmt(r['ke_leaves_tolerance'])} s" if r.get("ke_leaves_tolerance") is not None
                         else "throughout" if r["status"] == "completed" else "until it failed")
                 cells.append(f"{head}; KE within {PATCH_KE_TOLERANCE:.0%} {kept}; "
