@@ -89,6 +89,10 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.shifting() == v1::SHIFTING_FICKIAN) c.shifting = Shifting::Fickian;
   if (n.has_shifting_coefficient()) c.shifting_coefficient = n.shifting_coefficient();
   if (n.has_shifting_max()) c.shifting_max = n.shifting_max();
+  if (n.position_correction() == v1::POSITION_CORRECTION_NONE) c.position_correction = PositionCorrection::None;
+  if (n.position_correction() == v1::DENSITY_PROJECTION) c.position_correction = PositionCorrection::DensityProjection;
+  if (n.has_position_correction_relaxation()) c.position_correction_relaxation = n.position_correction_relaxation();
+  if (n.has_position_correction_max()) c.position_correction_max = n.position_correction_max();
   if (n.surface_rule() == v1::DENSITY_THRESHOLD) c.surface_rule = SurfaceRule::DensityThreshold;
   if (n.surface_rule() == v1::DENSITY_AND_DISTRIBUTION) c.surface_rule = SurfaceRule::DensityAndDistribution;
   if (n.surface_rule() == v1::EIGENVALUE_SCAN) c.surface_rule = SurfaceRule::EigenvalueScan;

@@ -101,6 +101,14 @@ const char* to_string(Shifting s) {
   return "?";
 }
 
+const char* to_string(PositionCorrection c) {
+  switch (c) {
+    case PositionCorrection::None: return "POSITION_CORRECTION_NONE";
+    case PositionCorrection::DensityProjection: return "DENSITY_PROJECTION";
+  }
+  return "?";
+}
+
 NumericsConfig method_preset(Method method) {
   NumericsConfig n;
   n.method = method;

@@ -104,6 +104,8 @@ void check_numerics(Problems& p, const NumericsConfig& n) {
   p.non_negative("numerics.compressibility", n.compressibility);
   p.non_negative("numerics.shifting_coefficient", n.shifting_coefficient);
   p.open_closed("numerics.shifting_max", n.shifting_max, 0.0, 0.5);
+  p.open_closed("numerics.position_correction_relaxation", n.position_correction_relaxation, 0.0, 1.0);
+  p.open_closed("numerics.position_correction_max", n.position_correction_max, 0.0, 0.5);
   p.open_open("numerics.surface_beta", n.surface_beta, 0.0, 1.0);
   p.open_closed("numerics.surface_neighbor_ratio", n.surface_neighbor_ratio, 0.0, 1.0);
   p.positive("numerics.surface_centroid_offset", n.surface_centroid_offset);

@@ -13,6 +13,7 @@
 #include "smps/step/collision.hpp"
 #include "smps/step/correction.hpp"
 #include "smps/step/density_and_surface.hpp"
+#include "smps/step/density_projection.hpp"
 #include "smps/step/discretisation.hpp"
 #include "smps/step/particle_shifting.hpp"
 #include "smps/step/prediction.hpp"
@@ -43,11 +44,16 @@ struct StageStrategies {
   DensityAndSurface<Dim> surface;
   PressureStage<Dim> pressure;
   Correction<Dim> correction;
+  DensityProjection<Dim> projection;
   ParticleShifting<Dim> shifting;
 
   StageStrategies() = default;
   StageStrategies(const NumericsConfig& num, const KernelSet& kernels, double l0)
-      : surface(num, kernels, l0), pressure(num, kernels, l0), correction(num, kernels), shifting(num, l0) {}
+      : surface(num, kernels, l0),
+        pressure(num, kernels, l0),
+        correction(num, kernels),
+        projection(num, kernels, l0),
+        shifting(num, l0) {}
 };
 
 template <int Dim>
@@ -216,6 +222,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
   wall_pressure.fill_wall_pressure(ps, disc);
   rep.gradient_fallbacks = stages.correction.apply(ps, pressure_kinds, disc, rho, extrapolation, dt);
   walls.update_forces(ps);
+  if (stages.projection.enabled()) stages.projection.apply(ps, disc, num.reorder_interval, rho, dt, rep);
   if (num.collision) collision.apply(ps, disc.list(), num.collision_distance * setup.spacing, num.collision_restitution, dt);
   if (stages.shifting.enabled()) stages.shifting.apply(ps, disc, dt);
   remove_escaped(rep);

@@ -30,6 +30,11 @@ enum class SurfacePressure { Zero, Extrapolated, Hydrostatic };
 // al. 2012) with the normal component removed at the free surface (Khayyer,
 // Gotoh and Shimizu 2017).
 enum class Shifting { None, Fickian };
+// A second projection after the correction that moves the particles, not
+// their velocities, back towards the lattice's number density (the
+// density-invariance step of Hu and Adams 2007): the velocity can then be
+// made divergence-free without the density term that it otherwise needs.
+enum class PositionCorrection { None, DensityProjection };
 enum class SurfaceRule { DensityThreshold, DensityAndDistribution, EigenvalueScan, Distribution };
 enum class LinearSolverKind { Cholmod, Pcg, AmgPcg };
 
@@ -44,6 +49,7 @@ const char* to_string(LinearSolverKind);
 const char* to_string(WallPressure);
 const char* to_string(SurfacePressure);
 const char* to_string(Shifting);
+const char* to_string(PositionCorrection);
 
 struct KernelSpec {
   KernelType type = KernelType::Rational;
@@ -69,6 +75,9 @@ struct NumericsConfig {
   Shifting shifting = Shifting::None;
   double shifting_coefficient = 2.0;  // A of D = A l0 |u| dt
   double shifting_max = 0.2;          // largest shift per step, l0
+  PositionCorrection position_correction = PositionCorrection::None;
+  double position_correction_relaxation = 0.5;  // fraction of n* - n0 removed per step
+  double position_correction_max = 0.05;        // largest move per step, l0
   SurfaceRule surface_rule = SurfaceRule::DensityThreshold;
   double surface_beta = 0.97;
   double surface_neighbor_ratio = 0.85;

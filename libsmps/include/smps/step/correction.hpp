@@ -21,8 +21,17 @@ class Correction {
   // (step/wall_pressure.hpp).
   std::size_t apply(ParticleSet<Dim>& particles, const std::vector<ParticleKind>& pressure_kinds,
                     const Discretisation<Dim>& disc, double density, const Vec<Dim>* extrapolation, double dt);
+  // The same gradient moving the positions only, x = x - (dt^2 / rho)
+  // <grad p>, each move capped at max_move (m): a position correction
+  // (step/density_projection.hpp).
+  std::size_t displace(ParticleSet<Dim>& particles, const std::vector<ParticleKind>& pressure_kinds,
+                       const Discretisation<Dim>& disc, double density, const Vec<Dim>* extrapolation, double dt,
+                       double max_move);
 
  private:
+  std::size_t evaluate_gradient(const ParticleSet<Dim>& particles, const std::vector<ParticleKind>& pressure_kinds,
+                                const Discretisation<Dim>& disc, const Vec<Dim>* extrapolation);
+
   std::unique_ptr<PressureGradient<Dim>> gradient_;
   bool minimum_over_solved_ = false;
   std::vector<Vec<Dim>> grad_;         // work arrays, reused
