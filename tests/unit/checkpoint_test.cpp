@@ -25,7 +25,8 @@ namespace {
 // into the water when `moving`. Lists are rebuilt and particles reordered
 // often (reorder_interval 2), so that a continued run must rebuild and
 // reorder at the same steps as the straight one.
-SceneSetup piston_scene(const std::string& method, bool moving, const std::string& solver = "") {
+SceneSetup piston_scene(const std::string& method, bool moving, const std::string& solver = "",
+                        const std::string& option = "") {
   std::string text = R"(
 name: "restart_piston"
 spacing: 0.01
@@ -40,6 +41,7 @@ numerics { reorder_interval: 2 }
   apply_override(scene, "numerics.method=" + method);
   if (moving) apply_override(scene, "walls[1].velocity={x: 0.4}");
   if (!solver.empty()) apply_override(scene, "numerics.solver=" + solver);
+  if (!option.empty()) apply_override(scene, option);
   return to_setup(scene, "restart_piston");
 }
 
@@ -121,13 +123,14 @@ struct Case {
   const char* method;
   bool moving;
   const char* solver;
+  const char* option = "";  // one more scene override
 };
 
 class ExactRestart : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ExactRestart, StoppedAndResumedEqualsStraightThrough) {
   const Case c = GetParam();
-  const SceneSetup setup = piston_scene(c.method, c.moving, c.solver);
+  const SceneSetup setup = piston_scene(c.method, c.moving, c.solver, c.option);
   Pair r = run_pair(setup, 23, 60);
   expect_same_particles(*r.straight, *r.resumed);
   // The outputs too: the first part's and the continued part's are the
@@ -145,10 +148,13 @@ TEST_P(ExactRestart, StoppedAndResumedEqualsStraightThrough) {
 INSTANTIATE_TEST_SUITE_P(Methods, ExactRestart,
                          ::testing::Values(Case{"SMPS", false, ""}, Case{"SMPS", true, ""}, Case{"MPS", false, ""},
                                            Case{"MPS", true, ""}, Case{"SMPS", true, "CHOLMOD"},
-                                           Case{"MPS", true, "CHOLMOD"}),
+                                           Case{"MPS", true, "CHOLMOD"},
+                                           // the second PPE of the density projection starts from zero
+                                           Case{"SMPS", true, "", "numerics.position_correction=DENSITY_PROJECTION"}),
                          [](const auto& info) {
                            return std::string(info.param.method) + (info.param.moving ? "_moving" : "_fixed") +
-                                  (info.param.solver[0] ? std::string("_") + info.param.solver : "");
+                                  (info.param.solver[0] ? std::string("_") + info.param.solver : "") +
+                                  (info.param.option[0] ? "_projected" : "");
                          });
 
 // AMG_PCG keeps its multigrid hierarchy from step to step; a resumed run

@@ -31,12 +31,10 @@ template <int Dim>
 void DensityProjection<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, int reorder_interval,
                                    double rho, double dt, StepReport& rep) {
   disc.refresh(ps, reorder_interval);
-  // A reorder or a removal leaves q_ out of step with the particles: it is
-  // only the solver's first guess, so a fresh zero one is enough then.
-  if (ids_ != ps.id) {
-    ids_ = ps.id;
-    q_.assign(ps.size(), 0.0);
-  }
+  // The solve starts from q = 0, not from the last step's q: the step then
+  // depends on the particles alone, so a run restored from a checkpoint
+  // goes on bit for bit.
+  q_.assign(ps.size(), 0.0);
   surface_.apply(ps, ps.kind, disc);
   number_density(disc.pairs(), volume_kernels_.density, volume_density_);
   std::swap(ps.number_density, volume_density_);

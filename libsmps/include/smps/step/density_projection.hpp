@@ -51,8 +51,7 @@ class DensityProjection {
   PressureStage<Dim> pressure_;
   Correction<Dim> gradient_;
   std::vector<double> volume_density_;
-  std::vector<double> q_;  // the last step's q (the solver's warm start), swapped with the pressure
-  std::vector<std::uint32_t> ids_;  // the particles' order when q_ was written
+  std::vector<double> q_;  // work array, swapped with the pressure
 };
 
 extern template class DensityProjection<2>;
