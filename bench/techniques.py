@@ -31,6 +31,8 @@ from smpsbench.runner import run_smps  # noqa: E402
 
 BASE = ["numerics.method=SMPS"]
 DIVERGENCE_FREE = ["numerics.ppe_source=MIXED_CORRECTED", "numerics.mixed_source_gamma=0"]
+NEARLY_DIVERGENCE_FREE = ["numerics.ppe_source=MIXED_CORRECTED", "numerics.mixed_source_gamma=0.0003"]
+PROJECTION = ["numerics.position_correction=DENSITY_PROJECTION"]
 # One option each on top of SMPS; the names are the scene options (docs/SCENES.md).
 TECHNIQUES = {
     "+mixed": BASE + ["numerics.ppe_source=MIXED_DIVERGENCE", "numerics.mixed_source_gamma=0.05"],
@@ -62,6 +64,12 @@ TECHNIQUES = {
     # the rotating patch's tension longest.
     "SMPS_PLUS+own-reference+divergence-free+distribution": ["numerics.method=SMPS_PLUS"] + DIVERGENCE_FREE
     + ["numerics.surface_rule=DISTRIBUTION", "numerics.gradient_reference=REFERENCE_OWN"],
+    # The density projection (Hu and Adams 2007): alone on SMPS, and with the
+    # corrected source whose density term is kept just large enough to hold
+    # the tank (gamma 0.0003) on the recommended preset.
+    "+density-projection": BASE + PROJECTION,
+    "SMPS_PLUS+corrected-3e-4+distribution+projection": ["numerics.method=SMPS_PLUS"] + NEARLY_DIVERGENCE_FREE
+    + ["numerics.surface_rule=DISTRIBUTION"] + PROJECTION,
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
