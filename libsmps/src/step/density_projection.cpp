@@ -19,37 +19,39 @@ NumericsConfig DensityProjection<Dim>::projection_numerics(NumericsConfig num) {
 }
 
 template <int Dim>
-DensityProjection<Dim>::DensityProjection(const NumericsConfig& num, const KernelSet& kernels, double l0)
-    : enabled_(num.position_correction == PositionCorrection::DensityProjection),
-      max_move_(num.position_correction_max * l0),
-      volume_kernels_(projection_numerics(num), l0, Dim),
-      surface_(num, kernels, l0),
-      pressure_(projection_numerics(num), volume_kernels_, l0),
-      gradient_(projection_numerics(num), kernels) {}
+DensityProjection<Dim>::DensityProjection(const NumericsConfig& num, const KernelSet& kernels, double l0) {
+  if (num.position_correction != PositionCorrection::DensityProjection) return;
+  const NumericsConfig own = projection_numerics(num);
+  KernelSet volume_kernels(own, l0, Dim);
+  PressureStage<Dim> pressure(own, volume_kernels, l0);
+  parts_.reset(new Parts{num.position_correction_max * l0, std::move(volume_kernels), DensityAndSurface<Dim>(num, kernels, l0),
+                         std::move(pressure), Correction<Dim>(own, kernels), {}, {}});
+}
 
 template <int Dim>
 void DensityProjection<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, int reorder_interval,
                                    double rho, double dt, StepReport& rep) {
+  Parts& m = *parts_;
   disc.refresh(ps, reorder_interval);
   // The solve starts from q = 0, not from the last step's q: the step then
   // depends on the particles alone, so a run restored from a checkpoint
   // goes on bit for bit.
-  q_.assign(ps.size(), 0.0);
-  surface_.apply(ps, ps.kind, disc);
-  number_density(disc.pairs(), volume_kernels_.density, volume_density_);
-  std::swap(ps.number_density, volume_density_);
-  std::swap(ps.pressure, q_);
+  m.q.assign(ps.size(), 0.0);
+  m.surface.apply(ps, ps.kind, disc);
+  number_density(disc.pairs(), m.volume_kernels.density, m.volume_density);
+  std::swap(ps.number_density, m.volume_density);
+  std::swap(ps.pressure, m.q);
   StepReport projection_report;
   try {
-    pressure_.apply(ps, ps.kind, disc, rho, nullptr, nullptr, dt, projection_report);
+    m.pressure.apply(ps, ps.kind, disc, rho, nullptr, nullptr, dt, projection_report);
   } catch (...) {
-    std::swap(ps.pressure, q_);
-    std::swap(ps.number_density, volume_density_);
+    std::swap(ps.pressure, m.q);
+    std::swap(ps.number_density, m.volume_density);
     throw;
   }
-  gradient_.displace(ps, ps.kind, disc, rho, nullptr, dt, max_move_);
-  std::swap(ps.pressure, q_);
-  std::swap(ps.number_density, volume_density_);
+  m.gradient.displace(ps, ps.kind, disc, rho, nullptr, dt, m.max_move);
+  std::swap(ps.pressure, m.q);
+  std::swap(ps.number_density, m.volume_density);
   rep.seconds_ppe_assembly += projection_report.seconds_ppe_assembly;
   rep.seconds_ppe_solve += projection_report.seconds_ppe_solve;
 }

@@ -17,6 +17,7 @@
 // kernel deficit is not a density error to close), surface particles carry
 // q = 0, and walls are solved with dummies left out whatever the scene's
 // wall_pressure says (q is not a hydrostatic pressure to extrapolate).
+#include <memory>
 #include <vector>
 
 #include "smps/step/correction.hpp"
@@ -31,7 +32,7 @@ class DensityProjection {
   DensityProjection() = default;
   DensityProjection(const NumericsConfig& numerics, const KernelSet& kernels, double l0);
 
-  bool enabled() const { return enabled_; }
+  bool enabled() const { return parts_ != nullptr; }
   // Moves the fluid particles. Leaves number_density and free_surface at
   // the corrected positions (before this step's displacement); pressure and
   // velocity are untouched. Throws std::runtime_error when the solver fails.
@@ -41,17 +42,21 @@ class DensityProjection {
  private:
   static NumericsConfig projection_numerics(NumericsConfig numerics);
 
-  bool enabled_ = false;
-  double max_move_ = 0.0;  // m
-  // The density read with the gradient's kernel: a smooth, wide kernel sums
-  // to the volume of a strained lattice, where the rational kernel's
-  // singularity reads the short spacing of a stretched drop as compression.
-  KernelSet volume_kernels_;
-  DensityAndSurface<Dim> surface_;
-  PressureStage<Dim> pressure_;
-  Correction<Dim> gradient_;
-  std::vector<double> volume_density_;
-  std::vector<double> q_;  // work array, swapped with the pressure
+  // Built only when the scene asks for the projection, so that a scene
+  // without it pays nothing at start-up or on a parameter change.
+  struct Parts {
+    double max_move;  // m
+    // The density read with the gradient's kernel: a smooth, wide kernel
+    // sums to the volume of a strained lattice, where the rational kernel's
+    // singularity reads the short spacing of a stretched drop as compression.
+    KernelSet volume_kernels;
+    DensityAndSurface<Dim> surface;
+    PressureStage<Dim> pressure;
+    Correction<Dim> gradient;
+    std::vector<double> volume_density;
+    std::vector<double> q;  // work array, swapped with the pressure
+  };
+  std::unique_ptr<Parts> parts_;
 };
 
 extern template class DensityProjection<2>;
