@@ -93,6 +93,8 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.position_correction() == v1::DENSITY_PROJECTION) c.position_correction = PositionCorrection::DensityProjection;
   if (n.has_position_correction_relaxation()) c.position_correction_relaxation = n.position_correction_relaxation();
   if (n.has_position_correction_max()) c.position_correction_max = n.position_correction_max();
+  if (n.wall_velocity() == v1::WALL_VELOCITY_PRESCRIBED) c.wall_velocity = WallVelocity::Prescribed;
+  if (n.wall_velocity() == v1::WALL_VELOCITY_MIRRORED) c.wall_velocity = WallVelocity::NoSlipMirrored;
   if (n.surface_rule() == v1::DENSITY_THRESHOLD) c.surface_rule = SurfaceRule::DensityThreshold;
   if (n.surface_rule() == v1::DENSITY_AND_DISTRIBUTION) c.surface_rule = SurfaceRule::DensityAndDistribution;
   if (n.surface_rule() == v1::EIGENVALUE_SCAN) c.surface_rule = SurfaceRule::EigenvalueScan;

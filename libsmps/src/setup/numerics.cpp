@@ -109,6 +109,14 @@ const char* to_string(PositionCorrection c) {
   return "?";
 }
 
+const char* to_string(WallVelocity v) {
+  switch (v) {
+    case WallVelocity::Prescribed: return "WALL_VELOCITY_PRESCRIBED";
+    case WallVelocity::NoSlipMirrored: return "WALL_VELOCITY_MIRRORED";
+  }
+  return "?";
+}
+
 NumericsConfig method_preset(Method method) {
   NumericsConfig n;
   n.method = method;

@@ -35,6 +35,12 @@ enum class Shifting { None, Fickian };
 // density-invariance step of Hu and Adams 2007): the velocity can then be
 // made divergence-free without the density term that it otherwise needs.
 enum class PositionCorrection { None, DensityProjection };
+// The velocity a wall particle carries into the viscous term: its wall's
+// (no slip at the wall particles' centres, half a spacing and more behind
+// the wet face), or the mirror of the fluid beside it, 2 v_w - <u_f>, so
+// that the velocity vanishes on the wet face itself (Adami, Hu and Adams
+// 2012, eq. 23; Morris, Fox and Zhu 1997).
+enum class WallVelocity { Prescribed, NoSlipMirrored };
 enum class SurfaceRule { DensityThreshold, DensityAndDistribution, EigenvalueScan, Distribution };
 enum class LinearSolverKind { Cholmod, Pcg, AmgPcg };
 
@@ -50,6 +56,7 @@ const char* to_string(WallPressure);
 const char* to_string(SurfacePressure);
 const char* to_string(Shifting);
 const char* to_string(PositionCorrection);
+const char* to_string(WallVelocity);
 
 struct KernelSpec {
   KernelType type = KernelType::Rational;
@@ -78,6 +85,7 @@ struct NumericsConfig {
   PositionCorrection position_correction = PositionCorrection::None;
   double position_correction_relaxation = 0.5;  // fraction of n* - n0 removed per step
   double position_correction_max = 0.05;        // largest move per step, l0
+  WallVelocity wall_velocity = WallVelocity::Prescribed;
   SurfaceRule surface_rule = SurfaceRule::DensityThreshold;
   double surface_beta = 0.97;
   double surface_neighbor_ratio = 0.85;
