@@ -144,11 +144,16 @@ NumericsConfig method_preset(Method method) {
     // the collision model for impacts, without which every method here
     // blows up at the dam break's impact; and the spray guard, without which
     // two splash particles squeezed together in one step pass the density
-    // test as interior and are flung out (the 2D Lobovsky dam break).
+    // test as interior and are flung out (the 2D Lobovsky dam break); and
+    // the mirrored wall velocity in the viscous term (Adami, Hu and Adams
+    // 2012), which puts no slip on the wet face instead of at the wall
+    // particles' centres: it halves the viscous drop's width error against
+    // interFoam and leaves the inviscid cases as they were.
     n.ppe_source = PpeSource::MixedDivergence;
     n.mixed_source_gamma = 0.05;
     n.collision = true;
     n.spray_neighbor_ratio = 0.5;
+    n.wall_velocity = WallVelocity::NoSlipMirrored;
   }
   return n;
 }
