@@ -93,7 +93,9 @@ def parse_args(argv):
     p.add_argument("--scaling-solvers", default="AMG_PCG,PCG,CHOLMOD",
                    help="solvers of the sized and scaling runs (each up to its size limit, sizing.SCALING_MAX)")
     p.add_argument("--scaling-3d-threads", default="1,2", help="thread counts of the 3D scaling series")
-    p.add_argument("--no-sizing", action="store_true", help="skip the MPS-Basic-sized and scaling runs")
+    p.add_argument("--no-sizing", action="store_true",
+                   help="skip the MPS-Basic-sized and scaling runs, and keep those of OUT/results.json (they run "
+                        "MPS and SMPS only, which a change to another preset leaves as they were)")
     p.add_argument("--report-only", action="store_true", help="rewrite plots and docs from OUT/results.json")
     p.add_argument("--scaling-from-runs", action="store_true",
                    help="with --report-only: first rebuild the scaling rows from OUT/runs/scaling (the runs an "
@@ -161,6 +163,19 @@ def scaling_only(args, out, docs, plots, report):
         data["reference_sizes"] = size_rows
         data["scaling"] = scaling_rows + [r for r in data.get("scaling", []) if r.get("dimension", 2) == 3]
     return update_results(args, out, docs, plots, report, "--scaling-only", "scaling", run)
+
+
+def keep_sizing(data, previous_path):
+    """Carries the sized and scaling rows, with their own provenance, over from the previous results."""
+    if not os.path.exists(previous_path):
+        return
+    with open(previous_path) as f:
+        previous = json.load(f)
+    data["reference_sizes"] = previous.get("reference_sizes", [])
+    data["scaling"] = previous.get("scaling", [])
+    for key in ("scaling", "scaling_3d"):
+        if key in previous.get("meta", {}):
+            data["meta"][key] = previous["meta"][key]
 
 
 def main(argv=None):
@@ -233,6 +248,8 @@ def main(argv=None):
         },
         "runs": rows, "reference_sizes": size_rows, "scaling": scaling_rows,
     }
+    if args.no_sizing:
+        keep_sizing(data, os.path.join(out, "results.json"))
     write_results(data, out)
     images = plots.make_all(data, os.path.join(docs, "img"))
     report.write_benchmarks_md(data, images, os.path.join(docs, "BENCHMARKS.md"))

@@ -49,6 +49,7 @@ TECHNIQUES = {
     "+wall-wet": BASE + ["numerics.wall_pressure=WALL_SOLVED_WET"],
     "+shifting": BASE + ["numerics.shifting=SHIFTING_FICKIAN"],
     "+shifting-10": BASE + ["numerics.shifting=SHIFTING_FICKIAN", "numerics.shifting_coefficient=10"],
+    "+wall-mirrored": BASE + ["numerics.wall_velocity=WALL_VELOCITY_MIRRORED"],
     "+collision": BASE + ["numerics.collision=true"],
     "+spray-guard": BASE + ["numerics.spray_neighbor_ratio=0.5"],
     "+own-reference": BASE + ["numerics.gradient_reference=REFERENCE_OWN"],
@@ -70,6 +71,11 @@ TECHNIQUES = {
     "+density-projection": BASE + PROJECTION,
     "SMPS_PLUS+corrected-3e-4+distribution+projection": ["numerics.method=SMPS_PLUS"] + NEARLY_DIVERGENCE_FREE
     + ["numerics.surface_rule=DISTRIBUTION"] + PROJECTION,
+    # The recommended preset without its mirrored wall velocity (what the
+    # mirror buys there), and with strong shifting on top.
+    "SMPS_PLUS-prescribed-walls": ["numerics.method=SMPS_PLUS", "numerics.wall_velocity=WALL_VELOCITY_PRESCRIBED"],
+    "SMPS_PLUS+shifting-10": ["numerics.method=SMPS_PLUS", "numerics.shifting=SHIFTING_FICKIAN",
+                              "numerics.shifting_coefficient=10"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
@@ -164,7 +170,8 @@ def write_page(data, path):
          "- each `+` column is SMPS as the paper writes it with that one scene option added (the options are in "
          "docs/SCENES.md; the values are in `bench/techniques.py`); MPS, SMPS and SMPS_PLUS are the presets; "
          "`+divergence-free` is the mixed-corrected source with gamma = 0 (a divergence-free source), and "
-         "`SMPS_PLUS+...` columns add the options to the recommended preset instead of to SMPS.",
+         "`SMPS_PLUS+...` columns add the options to the recommended preset instead of to SMPS "
+         "(`SMPS_PLUS-prescribed-walls` takes its mirrored wall velocity away).",
          "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
          "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
          "## Errors", "",
