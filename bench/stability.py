@@ -68,8 +68,8 @@ def parse_args(argv):
     p.add_argument("--timeout", type=float, default=900)
     p.add_argument("--report-only", action="store_true", help="rewrite docs/VALIDATION.md from OUT/stability.json")
     p.add_argument("--merge", action="store_true",
-                   help="keep the rows of OUT/stability.json for the cases not run now (a case added or rerun "
-                        "alone); the meta records both commands")
+                   help="keep the rows of OUT/stability.json for the cases and methods not run now (a case "
+                        "added, or a preset rerun alone); the meta records both commands")
     return p.parse_args(argv)
 
 
@@ -133,7 +133,7 @@ def main(argv=None):
     if args.merge and os.path.exists(previous):
         with open(previous) as f:
             old = json.load(f)
-        kept = [r for r in old.get("runs", []) if r.get("case") not in names]
+        kept = [r for r in old.get("runs", []) if r.get("case") not in names or r.get("method") not in methods]
         data["runs"] = kept + rows
         if kept:  # name the earlier run only when rows of it remain
             data["meta"]["merged_into"] = old.get("meta", {})

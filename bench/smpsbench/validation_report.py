@@ -382,8 +382,8 @@ def write(data, docs):
          f"thread(s), PPE solver {meta['solver']}; {meta['total_seconds'] / 60:.1f} min in all", ""]
     before = meta.get("merged_into")
     if before:
-        # A case run alone (--merge): the other rows come from the earlier run named here.
-        L += [f"- the rows of the cases not named in that command come from `{before.get('command', '?')}`, "
+        # A case or a preset run alone (--merge): the other rows come from the earlier run named here.
+        L += [f"- the rows of the cases and methods not named in that command come from `{before.get('command', '?')}`, "
               f"{before.get('date', '?')}, source {before.get('commit', '?')}; "
               f"{before.get('total_seconds', 0.0) / 60:.1f} min", ""]
     L += ["## What counts as unstable", "",
