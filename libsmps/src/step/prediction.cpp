@@ -8,8 +8,8 @@ namespace smps {
 
 template <int Dim>
 void Prediction<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, const WallGroups<Dim>& walls,
-                            const Vec<Dim>& gravity, double nu, WallVelocity wall_velocity, int reorder_interval, double dt,
-                            StepReport& rep) {
+                            const Vec<Dim>& gravity, double nu, WallVelocity wall_velocity, int reorder_interval,
+                            double dt, StepReport& rep) {
   if (nu > 0.0) {
     if (disc.refresh(ps, reorder_interval)) rep.neighbor_rebuild = true;
     disc.use_positions(ps.position);
