@@ -24,8 +24,9 @@ DensityProjection<Dim>::DensityProjection(const NumericsConfig& num, const Kerne
   const NumericsConfig own = projection_numerics(num);
   KernelSet volume_kernels(own, l0, Dim);
   PressureStage<Dim> pressure(own, volume_kernels, l0);
-  parts_.reset(new Parts{num.position_correction_max * l0, std::move(volume_kernels), DensityAndSurface<Dim>(num, kernels, l0),
-                         std::move(pressure), Correction<Dim>(own, kernels), {}, {}});
+  parts_.reset(new Parts{num.position_correction_max * l0, std::move(volume_kernels),
+                         DensityAndSurface<Dim>(num, kernels, l0), std::move(pressure), Correction<Dim>(own, kernels),
+                         {}, {}});
 }
 
 template <int Dim>

@@ -212,8 +212,8 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
     if (disc.refresh(ps, num.reorder_interval)) rep.neighbor_rebuild = true;
     start.compute(ps, disc);
   }
-  prediction.apply(ps, disc, walls, gravity, setup.material.kinematic_viscosity, num.wall_velocity, num.reorder_interval,
-                   dt, rep);
+  prediction.apply(ps, disc, walls, gravity, setup.material.kinematic_viscosity, num.wall_velocity,
+                   num.reorder_interval, dt, rep);
   if (disc.refresh(ps, num.reorder_interval)) rep.neighbor_rebuild = true;
   const std::vector<ParticleKind>& pressure_kinds = wall_pressure.pressure_kinds(ps);
   rep.surface_particles = stages.surface.apply(ps, pressure_kinds, disc);
