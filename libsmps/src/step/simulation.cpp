@@ -208,13 +208,17 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
 
   const double dt = time_step(dt_cap);
   const bool start_state = stages.pressure.needs_start_state();
+  // The start state is indexed like the particles: from its computation to
+  // the pressure stage that reads it, a list rebuild must not reorder them
+  // (the reorder waits for a rebuild at the start of a later step).
+  const int reorder_before_ppe = start_state ? 0 : num.reorder_interval;
   if (start_state) {
     if (disc.refresh(ps, num.reorder_interval)) rep.neighbor_rebuild = true;
     start.compute(ps, disc);
   }
   prediction.apply(ps, disc, walls, gravity, setup.material.kinematic_viscosity, num.wall_velocity,
-                   num.reorder_interval, dt, rep);
-  if (disc.refresh(ps, num.reorder_interval)) rep.neighbor_rebuild = true;
+                   reorder_before_ppe, dt, rep);
+  if (disc.refresh(ps, reorder_before_ppe)) rep.neighbor_rebuild = true;
   const std::vector<ParticleKind>& pressure_kinds = wall_pressure.pressure_kinds(ps);
   rep.surface_particles = stages.surface.apply(ps, pressure_kinds, disc);
   const auto t_ppe = Clock::now();
