@@ -1,6 +1,8 @@
 // The pressure gradients on regular and randomly perturbed lattices.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "particle_block.hpp"
 #include "smps/operators/mps_gradient.hpp"
 #include "smps/operators/symmetric_gradient.hpp"
@@ -77,3 +79,58 @@ TEST(MpsGradient, ExactOnRegularLatticeInteriorOnly) {
   }
 }
 
+
+namespace {
+// Both references on a block whose outer ring is free surface (p = 0) and
+// whose inside carries p = s * (distance to the nearest edge): tension for
+// s < 0, compression for s > 0.
+struct SurfaceBlock {
+  static constexpr int kN = 24;
+  Block b{kN, 0.0};
+  std::vector<std::uint8_t> surface;
+  std::vector<double> p;
+  explicit SurfaceBlock(double s) : surface(b.ps.size()), p(b.ps.size()) {
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      const auto& x = b.ps.position[i];
+      const double depth = std::min({x[0], x[1], kN - 1 - x[0], kN - 1 - x[1]});
+      surface[i] = depth < 0.5;
+      p[i] = s * depth;
+    }
+  }
+  std::vector<Vec<2>> gradient(PressureReference reference) const {
+    SymmetricGradientOptions opt;
+    opt.reference = reference;
+    opt.self_value = b.gradient.self_value();
+    SymmetricGradient<2> grad(b.gradient, opt, MpsGradient<2>(b.density, 1.0, reference));
+    GradientInput<2> in{b.pairs(), b.ps.kind, p, b.all};
+    in.free_surface = &surface;
+    std::vector<Vec<2>> out;
+    grad.evaluate(in, out);
+    return out;
+  }
+};
+}  // namespace
+
+TEST(SymmetricGradient, MinimumInteriorTakesOwnPressureOnTheSurfaceOnly) {
+  const SurfaceBlock t(-10.0);
+  const auto minimum = t.gradient(PressureReference::Minimum);
+  const auto own = t.gradient(PressureReference::Own);
+  const auto mixed = t.gradient(PressureReference::MinimumInterior);
+  for (std::size_t i = 0; i < minimum.size(); ++i)
+    EXPECT_EQ(mixed[i], t.surface[i] ? own[i] : minimum[i]) << "particle " << i;
+  // At the middle of the bottom edge p rises from -10 l0 deep inside to 0 on
+  // the surface: the gradient points out of the fluid (-y), the way the
+  // exact field's does. The minimum reference turns it into the fluid, the
+  // net outward push that flings a patch under tension apart.
+  std::size_t edge = 0;
+  for (std::size_t i = 0; i < t.p.size(); ++i)
+    if (t.b.ps.position[i] == Vec<2>(SurfaceBlock::kN / 2, 0.0)) edge = i;
+  EXPECT_LT(mixed[edge][1], 0.0);
+  EXPECT_GT(minimum[edge][1], 0.0);
+}
+
+TEST(SymmetricGradient, MinimumInteriorIsTheMinimumWhilePressureIsNotNegative) {
+  // On the surface p_i = 0 is then the minimum itself: every value the same.
+  const SurfaceBlock t(10.0);
+  EXPECT_EQ(t.gradient(PressureReference::MinimumInterior), t.gradient(PressureReference::Minimum));
+}

@@ -73,6 +73,7 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.gradient_fallback() == v1::FALLBACK_MPS) c.gradient_fallback = GradientFallback::Mps;
   if (n.gradient_reference() == v1::REFERENCE_MINIMUM) c.gradient_reference = PressureReference::Minimum;
   if (n.gradient_reference() == v1::REFERENCE_OWN) c.gradient_reference = PressureReference::Own;
+  if (n.gradient_reference() == v1::REFERENCE_MINIMUM_INTERIOR) c.gradient_reference = PressureReference::MinimumInterior;
   if (n.ppe_source() == v1::NUMBER_DENSITY) c.ppe_source = PpeSource::NumberDensity;
   if (n.ppe_source() == v1::MIXED_DIVERGENCE) c.ppe_source = PpeSource::MixedDivergence;
   if (n.ppe_source() == v1::ERROR_COMPENSATING) c.ppe_source = PpeSource::ErrorCompensating;

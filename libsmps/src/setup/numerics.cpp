@@ -41,6 +41,7 @@ const char* to_string(PressureReference r) {
   switch (r) {
     case PressureReference::Minimum: return "REFERENCE_MINIMUM";
     case PressureReference::Own: return "REFERENCE_OWN";
+    case PressureReference::MinimumInterior: return "REFERENCE_MINIMUM_INTERIOR";
   }
   return "?";
 }

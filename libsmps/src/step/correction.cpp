@@ -18,6 +18,7 @@ std::size_t Correction<Dim>::evaluate_gradient(const ParticleSet<Dim>& ps, const
   GradientInput<Dim> in{disc.pairs(), kinds, ps.pressure, is_fluid_};
   in.dummy_gradient = extrapolation;
   in.minimum_over_solved = minimum_over_solved_;
+  in.free_surface = &ps.free_surface;
   return gradient_->evaluate(in, grad_);
 }
 

@@ -28,6 +28,8 @@ struct GradientInput {
   // p_min over i and its solved neighbours only, leaving out the
   // extrapolated ones (numerics.wall_pressure = WALL_SOLVED_WET).
   bool minimum_over_solved = false;
+  // Free-surface flags, read by PressureReference::MinimumInterior.
+  const std::vector<std::uint8_t>* free_surface = nullptr;
 };
 
 // The pressure particle j (at r = x_j - x_i) carries as seen from i, or
@@ -46,12 +48,17 @@ inline bool neighbor_pressure(const GradientInput<Dim>& in, std::size_t i, std::
 
 // What the gradient at i subtracts from p_j: p_i itself, or the minimum over
 // i and its pressure-carrying neighbours in `row` (i's pairs within the
-// support of the gradient's kernel, PairGeometry::gather).
+// support of the gradient's kernel, PairGeometry::gather). MinimumInterior
+// takes p_i on the free surface: there the neighbours lie on one side, so
+// the shift p_i - p_min adds a net force (p_i - p_min) sum r_ij w_ij / n_j
+// that points out of the fluid. With p >= 0 it vanishes (p_i = 0 = p_min on
+// the surface); with tension kept (p < 0 inside) it flings the surface out.
 template <int Dim>
 double reference_pressure(const GradientInput<Dim>& in, const std::vector<Pair<Dim>>& row, std::size_t i,
                           PressureReference reference) {
   double pm = in.pressure[i];
   if (reference == PressureReference::Own) return pm;
+  if (reference == PressureReference::MinimumInterior && in.free_surface && (*in.free_surface)[i]) return pm;
   for (const Pair<Dim>& p : row) {
     double pj;
     if (in.minimum_over_solved && in.kind[p.j] == ParticleKind::Dummy) continue;

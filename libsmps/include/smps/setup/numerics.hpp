@@ -12,7 +12,10 @@ enum class GradientFallback { Scalar, Mps };
 // What a pressure gradient subtracts from p_j: p_i_min (min over i and its
 // neighbours: every pair force repulsive, the paper) or p_i (exact for
 // linear fields).
-enum class PressureReference { Minimum, Own };
+// What the gradients subtract from p_j: the minimum over the particle and its
+// neighbours (the paper), p_i itself, or the minimum inside the fluid and p_i
+// on the free surface.
+enum class PressureReference { Minimum, Own, MinimumInterior };
 enum class PpeSource { NumberDensity, MixedDivergence, ErrorCompensating, MixedCorrected };
 // What pressure wall and dummy particles carry: walls solved in the PPE and
 // dummies left out (the standard MPS wall, dp/dn = 0 behind the wall
