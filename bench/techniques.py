@@ -74,6 +74,9 @@ TECHNIQUES = {
     # The recommended preset without its mirrored wall velocity (what the
     # mirror buys there), and with strong shifting on top.
     "SMPS_PLUS-prescribed-walls": ["numerics.method=SMPS_PLUS", "numerics.wall_velocity=WALL_VELOCITY_PRESCRIBED"],
+    # ... and with the paper's minimum as the gradient's reference on the free
+    # surface too (what the own surface pressure buys under tension).
+    "SMPS_PLUS-minimum-reference": ["numerics.method=SMPS_PLUS", "numerics.gradient_reference=REFERENCE_MINIMUM"],
     "SMPS_PLUS+shifting-10": ["numerics.method=SMPS_PLUS", "numerics.shifting=SHIFTING_FICKIAN",
                               "numerics.shifting_coefficient=10"],
 }

@@ -22,7 +22,9 @@ DESCRIPTIONS = {
     "SMPS_PLUS": "the recommended preset: SMPS + the mixed PPE source of Tanaka and Masunaga (2010, gamma 0.05) "
                  "+ the collision model of Koshizuka, Nobe and Oka (1998) + the spray guard (a fluid particle with fewer "
                  "than half the lattice's neighbours is on the free surface: Tanaka and Masunaga 2010's count test) "
-                 "+ the mirrored wall velocity in the viscous term (no slip on the wet face: Adami, Hu and Adams 2012)",
+                 "+ the mirrored wall velocity in the viscous term (no slip on the wet face: Adami, Hu and Adams 2012) "
+                 "+ the gradient's own pressure as its reference on the free surface (the same as the paper's minimum "
+                 "unless negative pressure is kept)",
     "MPS+kernel": "MPS gradient with the modified quintic kernel (3.6 l0): the kernel half of SMPS",
     "SMPS-gradient": "symmetric gradient with the rational kernel (2.1 l0): the gradient half of SMPS",
     "SMPS-own-ref": "SMPS with the gradient subtracting p_i rather than the neighbourhood minimum p_i_min "

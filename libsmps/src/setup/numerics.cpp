@@ -149,12 +149,16 @@ NumericsConfig method_preset(Method method) {
     // the mirrored wall velocity in the viscous term (Adami, Hu and Adams
     // 2012), which puts no slip on the wet face instead of at the wall
     // particles' centres: it halves the viscous drop's width error against
-    // interFoam and leaves the inviscid cases as they were.
+    // interFoam and leaves the inviscid cases as they were; and on the free
+    // surface the gradient's own pressure as its reference, the same as the
+    // paper's minimum while p >= 0, without which a patch under tension is
+    // pushed apart from its surface.
     n.ppe_source = PpeSource::MixedDivergence;
     n.mixed_source_gamma = 0.05;
     n.collision = true;
     n.spray_neighbor_ratio = 0.5;
     n.wall_velocity = WallVelocity::NoSlipMirrored;
+    n.gradient_reference = PressureReference::MinimumInterior;
   }
   return n;
 }
