@@ -97,6 +97,9 @@ def parse_args(argv):
                    help="skip the MPS-Basic-sized and scaling runs, and keep those of OUT/results.json (they run "
                         "MPS and SMPS only, which a change to another preset leaves as they were)")
     p.add_argument("--report-only", action="store_true", help="rewrite plots and docs from OUT/results.json")
+    p.add_argument("--rescore", default="",
+                   help="with --report-only: comma-separated cases whose error figures are measured again from "
+                        "their run folders under OUT (after a change to a norm or a reference), the runs as they were")
     p.add_argument("--scaling-from-runs", action="store_true",
                    help="with --report-only: first rebuild the scaling rows from OUT/runs/scaling (the runs an "
                         "interrupted --scaling-only finished)")
@@ -165,6 +168,27 @@ def scaling_only(args, out, docs, plots, report):
     return update_results(args, out, docs, plots, report, "--scaling-only", "scaling", run)
 
 
+def rescore(data, out, names):
+    """Measures the error figures of the named cases' runs again from their folders (diagnostics.csv,
+    run.json), with the norms and references as they are now; the rest of each row stays as run. The meta
+    records which cases were rescored and when."""
+    unknown = [n for n in names if n not in cases_mod.CASES]
+    if unknown:
+        sys.exit(f"--rescore: unknown case(s) {', '.join(unknown)} (known: {', '.join(cases_mod.CASES)})")
+    count = 0
+    for row in data["runs"]:
+        if row["case"] not in names:
+            continue
+        folder = os.path.join(out, row["out_dir"])
+        if not os.path.exists(os.path.join(folder, "run.json")):
+            sys.exit(f"--rescore: {folder} has no run.json: the run folders of that results.json are gone")
+        row.update(cases_mod.CASES[row["case"]].error(sizing.result_from_dir(folder), row["spacing"]))
+        count += 1
+    data["meta"]["rescored"] = {"cases": names, "runs": count, "commit": git_commit(),
+                                "date": datetime.datetime.now().isoformat(timespec="seconds")}
+    print(f"--rescore: {count} runs of {', '.join(names)} measured again", file=sys.stderr)
+
+
 def keep_sizing(data, previous_path):
     """Carries the sized and scaling rows, with their own provenance, over from the previous results."""
     if not os.path.exists(previous_path):
@@ -200,6 +224,9 @@ def main(argv=None):
                 "binary_built": "see each run's command.txt", "cpu": cpu_model(), "cores": os.cpu_count(),
                 "repeats": args.scaling_repeats, "total_seconds": 0.0,
                 "load_average_before": os.getloadavg()[0], "load_average_after": os.getloadavg()[0]}
+            write_results(data, out)
+        if args.rescore:
+            rescore(data, out, [c for c in args.rescore.split(",") if c])
             write_results(data, out)
         images = plots.make_all(data, os.path.join(docs, "img"))
         report.write_benchmarks_md(data, images, os.path.join(docs, "BENCHMARKS.md"))

@@ -128,6 +128,12 @@ def _dam_error(result, spacing):
         k = (Tm <= T[-1]) & (Zm < 3.9)
         mm.extend(np.interp(Tm[k], T, Z) - Zm[k])
     out["error_martin_moyce"] = float(np.sqrt(np.mean(np.square(mm)))) if mm else NAN
+    # The same norm against a grid solver released, like the scene, without a gate: it separates the
+    # discretisation's error from the experiments' late start.
+    Tf, Zf = ref.dambreak_interfoam()
+    k = (Tf <= min(3.1, T[-1])) & (Zf < 3.9)
+    out["error_interfoam"] = float(np.sqrt(np.mean((np.interp(Tf[k], T, Z) - Zf[k]) ** 2)))
+    out["band_excess"], out["band_excess_T"] = ref.dambreak_band_excess(T, Z)
     return out
 
 

@@ -187,6 +187,8 @@ def dam_front(data, outdir):
     for k, (w, (Tm, Zm)) in enumerate(ref.dambreak_martin_moyce().items()):
         keep = Zm < 4.5
         ax.plot(Tm[keep], Zm[keep], "k" + ["^", "v"][k % 2], mfc="none", label=f"Martin & Moyce 1952, a = {w:g} in")
+    Tf, Zf = ref.dambreak_interfoam()
+    ax.plot(Tf, Zf, "k--", lw=1.2, label="interFoam, no gate (bench/reference)")
     for m in METHODS:
         for r in _runs(data, case, "PCG", m):
             c = r["curves"]

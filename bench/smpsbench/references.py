@@ -63,6 +63,14 @@ def droplet_impact_interfoam():
     return a[:, header.index("time")], a[:, header.index("width_over_D0")]
 
 
+def dambreak_interfoam():
+    """(T, Z): the dam break's surge front z/L against T = t sqrt(2 g / L) from OpenFOAM interFoam on the finest
+    mesh (bench/openfoam/dam_break_reference.py), released without a gate as the scene is; the file's header
+    gives the solver, mesh and the grid difference."""
+    header, a = _read_csv_rows(os.path.join(REFERENCE, "dam_break_interfoam.csv"))
+    return a[:, header.index("T")], a[:, header.index("front_over_L")]
+
+
 def dambreak_koshizuka_oka():
     """(T, Z): surge front z/L against T = t sqrt(2 g / L), Koshizuka and Oka (1996)."""
     header, a = _read_csv_rows(os.path.join(DATA, "dambreak_koshizuka_oka_1996_front.csv"))
@@ -77,6 +85,23 @@ def dambreak_martin_moyce():
         m = a[:, 0] == width
         series[width] = (a[m, header.index("T")], a[m, header.index("Z")])
     return series
+
+
+def dambreak_band_excess(T, Z, t_max=3.0):
+    """How far a computed front (T, Z) lies outside the band that the measured fronts (Koshizuka-Oka and both
+    Martin-Moyce columns, each below the far wall, z/L < 3.9) span, for T <= t_max where a measured front
+    exists: at each T, (Z / top - 1) above the band, (1 - Z / bottom) below it, 0 inside. Returns (largest,
+    the T where it is largest)."""
+    sets = [dambreak_koshizuka_oka()] + list(dambreak_martin_moyce().values())
+    grid = np.linspace(0.0, t_max, 301)
+    band = np.array([np.interp(grid, Tm[Zm < 3.9], Zm[Zm < 3.9], left=np.nan, right=np.nan) for Tm, Zm in sets])
+    covered = ~np.all(np.isnan(band), axis=0)
+    grid, band = grid[covered], band[:, covered]
+    lo, hi = np.nanmin(band, axis=0), np.nanmax(band, axis=0)
+    z = np.interp(grid, T, Z)
+    excess = np.where(z > hi, z / hi - 1.0, np.where(z < lo, 1.0 - z / lo, 0.0))
+    k = int(np.argmax(excess))
+    return float(excess[k]), float(grid[k])
 
 
 def contact_width_early(t_star):

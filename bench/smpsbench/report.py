@@ -5,6 +5,8 @@ import math
 import os
 import statistics
 
+import numpy as np
+
 from . import references as ref
 from .methods import DESCRIPTIONS, METHODS
 
@@ -51,15 +53,34 @@ CASE_NOTES = {
 }
 
 
-# One case-specific figure per run table: (result key, column header).
-EXTRA_COLUMN = {
-    "elliptic_drop": ("area_drift_final", "area drift a b / R² - 1 at the end"),
-    "hydrostatic": ("max_error_late", "max error (same average)"),
-    "dam_break": ("error_martin_moyce", "RMS vs Martin & Moyce"),
-    "droplet_impact": ("rms_relative", "RMS relative width difference"),
-    "droplet_splash": ("contact_prefactor_over_2", "contact prefactor / 2"),
-    "free_fall": ("max_pressure_over_rho_g_h", "max abs(p) / (rho g h)"),
+# The case-specific figures of each run table: (result key, column header, format).
+EXTRA_COLUMNS = {
+    "elliptic_drop": [("area_drift_final", "area drift a b / R² - 1 at the end", ".3g")],
+    "hydrostatic": [("max_error_late", "max error (same average)", ".3g")],
+    "dam_break": [("error_martin_moyce", "RMS vs Martin & Moyce", ".3g"),
+                  ("error_interfoam", "RMS vs interFoam (no gate)", ".3g"),
+                  ("band_excess", "most outside the measured fronts (T ≤ 3)", ".1%")],
+    "droplet_impact": [("rms_relative", "RMS relative width difference", ".3g")],
+    "droplet_splash": [("contact_prefactor_over_2", "contact prefactor / 2", ".3g")],
+    "free_fall": [("max_pressure_over_rho_g_h", "max abs(p) / (rho g h)", ".3g")],
 }
+
+
+def _dam_break_interfoam_note():
+    """What the grid solver says about the experiments' late start, from its reference file."""
+    Tf, Zf = ref.dambreak_interfoam()
+    excess, at = ref.dambreak_band_excess(Tf, Zf)
+    ko_T, ko_Z = ref.dambreak_koshizuka_oka()
+    keep = (ko_Z < 3.9) & (ko_T <= Tf[-1])
+    ahead = np.interp(ko_T[keep], Tf, Zf) / ko_Z[keep] - 1.0
+    return ("A grid solver released the same way, without a gate (OpenFOAM interFoam, VOF, on L/80: "
+            "bench/reference/dam_break_interfoam.csv, `bench/openfoam/dam_break_reference.py`), runs ahead of the "
+            f"measured fronts as the particle methods do: {ahead.max():.0%} ahead of Koshizuka-Oka at most, and "
+            f"{excess:.1%} outside the band of the three measured fronts at T = {at:.2f}. "
+            + ("A front within 5 % of that band is therefore not what a computation of the scene as specified "
+               "should give; " if excess > 0.05 else "")
+            + "the column `RMS vs interFoam (no gate)` compares each run with the grid solution in the norm of "
+            "`error`.")
 
 
 def _ok(x):
@@ -175,11 +196,11 @@ def _trend_sentence(data, case):
 
 
 def _run_table(data, case):
-    key, header = EXTRA_COLUMN.get(case, (None, None))
-    lines = ["| resolution | method | solver | status | error | " + (f"{header} | " if key else "") +
+    extra = EXTRA_COLUMNS.get(case, [])
+    lines = ["| resolution | method | solver | status | error | " + "".join(f"{h} | " for _, h, _ in extra) +
              "wall s | steps | µs/particle-step | PPE share | PPE iter. (mean/max) | peak MiB | min pair dist. (l0) |"
              " particles (fluid+wall) |",
-             "| --- | --- | --- | --- | --- |" + (" --- |" if key else "") + " --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| --- | --- | --- | --- | --- |" + " --- |" * len(extra) + " --- | --- | --- | --- | --- | --- | --- | --- |"]
     for s in _spacings(data, case):
         for m in METHODS:
             for sv in ("PCG", "CHOLMOD"):
@@ -190,25 +211,34 @@ def _run_table(data, case):
                     f"{r['status']} at t = {f(r.get('sim_time'))} s ({r.get('reason', '')})"
                 lines.append(
                     f"| {r['resolution']} | {m} | {sv} | {status} | {f(r.get('error'))} | "
-                    + (f"{f(r.get(key))} | " if key else "") + f"{f(r['wall_seconds'])} | "
+                    + "".join(f"{f(r.get(k), spec)} | " for k, _, spec in extra) + f"{f(r['wall_seconds'])} | "
                     f"{r['steps']} | {f(r['us_per_particle_step'])} | {f(r['ppe_share'], '.0%')} | "
                     f"{f(r['ppe_iterations_mean'], '.0f')}/{f(r['ppe_iterations_max'], '.0f')} | "
                     f"{f(r['peak_rss_mib'], '.0f')} | {f(r['min_pair_distance'], '.2f')} | {r['fluid']}+{r['wall']} |")
     return lines
 
 
+# Cases whose order is also given against a second reference: (result key, row label).
+ORDER_EXTRA = {"dam_break": ("error_interfoam", "dam_break against interFoam (no gate)")}
+
+
 def _order_table(data):
     lines = ["| case | " + " | ".join(METHODS) + " |", "| --- |" + " --- |" * len(METHODS)]
+    rows = []
     for case in _cases(data):
+        rows.append((case, "error", case))
+        if case in ORDER_EXTRA:
+            rows.append((case,) + ORDER_EXTRA[case])
+    for case, key, label in rows:
         cells = []
         for m in METHODS:
-            pts = [(r["spacing"], r["error"]) for r in _runs(data, case, m, "PCG") if _ok(r.get("error")) and r["error"] > 0]
+            pts = [(r["spacing"], r[key]) for r in _runs(data, case, m, "PCG") if _ok(r.get(key)) and r[key] > 0]
             if len(pts) >= 2 and max(e for _, e in pts) > 1e-10:
                 h, e = zip(*pts)
                 cells.append(f(ref.observed_order(h, e), ".2f") + f" ({len(pts)} pts)")
             else:
                 cells.append("–")
-        lines.append(f"| {case} | " + " | ".join(cells) + " |")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return lines
 
 
@@ -418,8 +448,13 @@ def write_benchmarks_md(data, images, path):
          "(`/usr/bin/time -v`).",
          f"- the machine is shared: 1-minute load average {f(meta.get('load_average_before'), '.1f')} at the start, "
          f"{f(meta.get('load_average_after'), '.1f')} at the end (2 cores); single timings carry noise of 10-20 % "
-         "and more under load; ratios below come from runs made minutes apart in the same invocation.", "",
-         "Methods:", ""]
+         "and more under load; ratios below come from runs made minutes apart in the same invocation.", ""]
+    if meta.get("rescored"):
+        rs = meta["rescored"]
+        L[-1:-1] = [f"- the error figures of {', '.join(rs['cases'])} were measured again from the same runs' "
+                    f"folders on {rs['date']} (source {rs['commit']}, `bench/run_benchmarks.py --report-only "
+                    f"--rescore {','.join(rs['cases'])}`), after a change to that case's norms or references"]
+    L += ["Methods:", ""]
     for m, d in DESCRIPTIONS.items():
         L.append(f"- **{m}**: {d}")
     L += ["", "Both PPE solvers, CHOLMOD (direct) and PCG (Jacobi-preconditioned CG, relative residual 1e-9, "
@@ -461,6 +496,8 @@ def write_benchmarks_md(data, images, path):
         L += [f"## {CASE_TITLES.get(case, case)}", ""]
         if case in CASE_NOTES:
             L += [CASE_NOTES[case], ""]
+        if case == "dam_break":
+            L += [_dam_break_interfoam_note(), ""]
         trend = _trend_sentence(data, case)
         if trend:
             L += [trend, ""]

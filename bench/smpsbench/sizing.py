@@ -201,7 +201,7 @@ def run_scaling(binary, out_root, sizes, methods, solvers, thread_counts, repeat
     return rows
 
 
-def _result_from_dir(out_dir):
+def result_from_dir(out_dir):
     """A RunResult rebuilt from a finished run's folder (run.json, diagnostics.csv, /usr/bin/time's log)."""
     with open(os.path.join(out_dir, "run.json")) as f:
         rj = json.load(f)
@@ -229,7 +229,7 @@ def collect_scaling(out_root, methods=("MPS", "SMPS")):
             continue
         try:
             groups.setdefault((dimension, n, solver, threads, method), []).append(
-                _result_from_dir(os.path.join(root, name)))
+                result_from_dir(os.path.join(root, name)))
         except (OSError, ValueError):
             continue
     rows = []
@@ -257,6 +257,6 @@ def collect_reference_sizes(out_root, methods=("MPS", "SMPS")):
             found.append((m.group(1), int(m.group(4)), methods.index(m.group(2)), order[m.group(3)], name, m))
     for scene, threads, _, _, name, m in sorted(found):
         spec = MPS_BASIC_DAM if scene == "dam_break" else MPS_BASIC_HYDRO
-        r = _result_from_dir(os.path.join(root, name))
+        r = result_from_dir(os.path.join(root, name))
         rows.append(_row(scene, m.group(2), m.group(3), threads, r, {"reference": spec["reference"]}))
     return rows
