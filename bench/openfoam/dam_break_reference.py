@@ -29,7 +29,6 @@ Usage:
 import argparse
 import datetime
 import shlex
-import shutil
 import sys
 from pathlib import Path
 
@@ -61,18 +60,8 @@ def write_case(cells_per_l, case_dir):
     values = dict(LX=repr(TANK_WIDTH), LY=repr(TANK_HEIGHT), DZ=repr(dx), NX=nx, NY=ny,
                   END_TIME=repr(END_TIME), WRITE_INTERVAL=repr(WRITE_INTERVAL), DELTA_T=repr(1e-5),
                   MAX_CO=rr.MAX_CO, MAX_ALPHA_CO=rr.MAX_ALPHA_CO, MAX_DELTA_T=repr(WRITE_INTERVAL),
-                  NU_WATER=repr(NU_WATER), N_OUTER=1, INTERNAL_FIELD="uniform 0")
-    files = {t.relative_to(rr.TEMPLATES): t for t in sorted(rr.TEMPLATES.rglob("*")) if t.is_file()}
-    files.update({t.relative_to(TEMPLATES_DAM): t for t in sorted(TEMPLATES_DAM.rglob("*")) if t.is_file()})
-    if case_dir.exists():
-        shutil.rmtree(case_dir)
-    for relative, template in files.items():
-        target = case_dir / relative
-        target.parent.mkdir(parents=True, exist_ok=True)
-        v = dict(values)
-        if template.name == "U":
-            v["INTERNAL_FIELD"] = "uniform (0 0 0)"
-        target.write_text(rr.render(template, v))
+                  NU_WATER=repr(NU_WATER), N_OUTER=1)
+    rr.write_templates(rr.case_templates({}, TEMPLATES_DAM), values, case_dir)
     return dx, nx, ny
 
 
@@ -83,10 +72,7 @@ def initialise_column(case_dir, dx, nx, ny):
     alpha = ((index[:, 0] < cells_l) & (index[:, 1] < 2 * cells_l)).astype(float)
     template = (TEMPLATES_DAM / "0" / "alpha.water").read_text()
     (case_dir / "0" / "alpha.water").write_text(rr.field_text(template, alpha, "scalar"))
-    for name in ("C", "Cx", "Cy", "Cz", "C.gz", "Cx.gz", "Cy.gz", "Cz.gz"):
-        path = case_dir / "0" / name
-        if path.exists():
-            path.unlink()
+    rr.remove_cell_centres(case_dir)
 
 
 def measure_fronts(case_dir, dx, nx, ny):

@@ -199,15 +199,38 @@ def render(template, values):
     return text
 
 
-def case_templates(case):
-    """{path relative to the case: template}: the planar templates, and for an
-    axisymmetric case its own files in their place or added."""
+def case_templates(case, overlay=None):
+    """{path relative to the case: template}: the planar templates, and an
+    overlay's files (the axisymmetric case's by default for such a case) in
+    their place or added."""
     files = {t.relative_to(TEMPLATES): t for t in sorted(TEMPLATES.rglob("*")) if t.is_file()}
-    if case.get("axisymmetric"):
-        for t in sorted(TEMPLATES_AXISYMMETRIC.rglob("*")):
+    if overlay is None and case.get("axisymmetric"):
+        overlay = TEMPLATES_AXISYMMETRIC
+    if overlay is not None:
+        for t in sorted(overlay.rglob("*")):
             if t.is_file():
-                files[t.relative_to(TEMPLATES_AXISYMMETRIC)] = t
+                files[t.relative_to(overlay)] = t
     return files
+
+
+def write_templates(files, values, case_dir):
+    """Renders each template into a fresh case_dir (the velocity field's
+    INTERNAL_FIELD as a zero vector, every other one as zero)."""
+    if case_dir.exists():
+        shutil.rmtree(case_dir)
+    for relative, template in files.items():
+        target = case_dir / relative
+        target.parent.mkdir(parents=True, exist_ok=True)
+        v = dict(values, INTERNAL_FIELD="uniform (0 0 0)" if template.name == "U" else "uniform 0")
+        target.write_text(render(template, v))
+
+
+def remove_cell_centres(case_dir):
+    """The cell-centre fields that writeCellCentres left in 0/, read once."""
+    for name in ("C", "Cx", "Cy", "Cz", "C.gz", "Cx.gz", "Cy.gz", "Cz.gz"):
+        path = case_dir / "0" / name
+        if path.exists():
+            path.unlink()
 
 
 def write_case(case, cells_per_d0, case_dir):
@@ -226,18 +249,9 @@ def write_case(case, cells_per_d0, case_dir):
         MAX_DELTA_T=repr(case["write_interval"]),
         NU_WATER=repr(case["nu"]),
         N_OUTER=case["outer_correctors"],
-        INTERNAL_FIELD="uniform 0",
         WEDGE_ANGLE=WEDGE_ANGLE,
     )
-    if case_dir.exists():
-        shutil.rmtree(case_dir)
-    for relative, template in case_templates(case).items():
-        target = case_dir / relative
-        target.parent.mkdir(parents=True, exist_ok=True)
-        v = dict(values)
-        if template.name == "U":
-            v["INTERNAL_FIELD"] = "uniform (0 0 0)"
-        target.write_text(render(template, v))
+    write_templates(case_templates(case), values, case_dir)
     return dx, nx, ny
 
 
@@ -311,10 +325,7 @@ def initialise_drop(case, case_dir, dx):
         field_text(templates[Path("0", "alpha.water")].read_text(), alpha, "scalar"))
     (case_dir / "0" / "U").write_text(
         field_text(templates[Path("0", "U")].read_text(), velocity, "vector"))
-    for name in ("C", "Cx", "Cy", "Cz", "C.gz", "Cx.gz", "Cy.gz", "Cz.gz"):
-        path = case_dir / "0" / name
-        if path.exists():
-            path.unlink()
+    remove_cell_centres(case_dir)
     if case.get("axisymmetric"):
         return (alpha * 2.0 * np.pi * (index[:, 0] + 0.5) * dx).sum() * dx * dx
     return alpha.sum() * dx * dx
