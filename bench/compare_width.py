@@ -6,6 +6,7 @@ contact width against Wagner's 2D law sqrt(8 t*) for t* <= 0.1.
   bench/compare_width.py droplet_splash                      # MPS, SMPS, SMPS_PLUS at the scene's resolution
   bench/compare_width.py droplet_impact --methods SMPS --set spacing=0.0005
   bench/compare_width.py droplet_impact_3d                   # the 3D sphere against the axisymmetric interFoam
+  bench/compare_width.py droplet_impact_3d --report-only     # redraw the plot from the last run's json
 
 The width counts from `--from` (t*, default 0.05: before it the drop has not yet spread). Writes the figures and
 curves to RESULTS/width_<scene>.json (default bench/results; docs/VALIDATION.md's 3D section reads
@@ -25,6 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 
+from smpsbench.methods import COLORS  # noqa: E402
 from smpsbench.references import _read_csv_rows  # noqa: E402
 from run_benchmarks import git_commit  # noqa: E402
 from smpsbench.runner import run_smps  # noqa: E402
@@ -40,9 +42,14 @@ def main():
     p.add_argument("--binary", default=os.environ.get("SMPS_RUN", os.path.join(REPO, "build", "bin", "smps-run")))
     p.add_argument("--results", default=os.path.join(HERE, "results"), help="where width_<scene>.json goes")
     p.add_argument("--docs", default=os.path.join(REPO, "docs"))
+    p.add_argument("--report-only", action="store_true", help="redraw the plot from RESULTS/width_<scene>.json")
     args = p.parse_args()
     header, ref = _read_csv_rows(os.path.join(REPO, "bench", "reference", f"{args.scene}_interfoam.csv"))
     rt, rD = ref[:, header.index("t_star")], ref[:, header.index("width_over_D0")]
+    if args.report_only:
+        with open(os.path.join(args.results, f"width_{args.scene}.json")) as f:
+            plot(json.load(f), rt, rD, os.path.join(args.docs, "img", f"width_{args.scene}.png"))
+        return
     print(f"{args.scene} against interFoam ({args.scene}_interfoam.csv), t* >= {args.t_from:g}")
     data = {"meta": {"command": " ".join(["bench/compare_width.py"] + sys.argv[1:]),
                      "date": datetime.datetime.now().isoformat(timespec="seconds"), "commit": git_commit()},
@@ -88,12 +95,11 @@ def plot(data, rt, rD, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    colors = {"MPS": "tab:blue", "SMPS": "tab:red", "SMPS_PLUS": "black"}
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     ax.plot(rt, rD, color="0.5", lw=2.5, alpha=0.6, label="interFoam (" + os.path.basename(data["reference"]) + ")")
     for row in data["runs"]:
         if row["t_star"]:
-            ax.plot(row["t_star"], row["D_over_D0"], color=colors.get(row["method"], "tab:green"), lw=1,
+            ax.plot(row["t_star"], row["D_over_D0"], color=COLORS.get(row["method"], "tab:green"), lw=1,
                     label=f"{row['method']} ({row['status']})")
     ax.axvline(data["t_from"], color="0.7", lw=0.8)
     ax.set_xlabel("t* = t V / D0")

@@ -36,5 +36,5 @@ SOLVERS = {
     "PCG": ["numerics.solver=PCG"],
 }
 
-COLORS = {"MPS": "tab:blue", "SMPS": "tab:red", "SMPS_PLUS": "black", "MPS+kernel": "tab:green", "SMPS-gradient": "tab:orange",
+COLORS = {"MPS": "tab:blue", "SMPS": "tab:red", "SMPS_PLUS": "tab:cyan", "MPS+kernel": "tab:green", "SMPS-gradient": "tab:orange",
           "SMPS-own-ref": "tab:purple"}
