@@ -12,23 +12,36 @@ using smps::testing::Tank;
 
 namespace {
 
-// Largest |-(grad p)/rho + g| / g over the fluid, for the tank's numerics.
-double worst_imbalance(Tank& t, bool skip_top_row) {
+// Largest |-(grad p)/rho + g| / g over the fluid below `below` (metres), for
+// the tank's numerics, with walls and dummies as the gradient sees them.
+double worst_imbalance_below(Tank& t, double below) {
   WallPressureModel<2> walls(t.setup.numerics, Tank::kRho, t.gravity());
   const auto& kinds = walls.pressure_kinds(t.ps);
   auto gradient = make_pressure_gradient<2>(t.setup.numerics, t.disc.kernels());
   std::vector<std::uint8_t> fluid(t.ps.size());
   for (std::size_t i = 0; i < t.ps.size(); ++i) fluid[i] = t.ps.kind[i] == ParticleKind::Fluid;
   GradientInput<2> in{t.disc.pairs(), kinds, t.ps.pressure, fluid};
-  in.dummy_gradient = walls.extrapolation_gradient();
+  in.dummy_gradient = walls.gradient_extrapolation();
   std::vector<Vec<2>> grad;
   gradient->evaluate(in, grad);
   double worst = 0.0;
   for (std::size_t i = 0; i < t.ps.size(); ++i) {
-    if (!fluid[i] || (skip_top_row && t.top_row(i))) continue;
+    if (!fluid[i] || t.ps.position[i][1] >= below) continue;
     worst = std::max(worst, (-grad[i] / Tank::kRho + t.gravity()).norm() / Tank::kG);
   }
   return worst;
+}
+
+double worst_imbalance(Tank& t, bool skip_top_row) {
+  return worst_imbalance_below(t, skip_top_row ? Tank::kDepth - Tank::kSpacing : 1e300);
+}
+
+// Below this height no fluid particle's gradient support (3.6 l0) reaches
+// the air above the top row: with the dummies carrying pressure, every such
+// neighbourhood is the complete, point-symmetric lattice (2 wall and 2 dummy
+// layers cover the support).
+double below_the_surface_support(const Tank& t) {
+  return Tank::kDepth - t.disc.kernels().gradient.radius() - Tank::kSpacing;
 }
 
 }  // namespace
@@ -54,6 +67,62 @@ TEST(WallPressure, TheMinimumReferenceDoesNot) {
   paper.wall_pressure = WallPressure::Hydrostatic;
   Tank smps(paper);
   EXPECT_GT(worst_imbalance(smps, true), 0.01);
+}
+
+TEST(WallPressure, GradientDummiesCarryTheLinearExtrapolation) {
+  // WALL_SOLVED_GRADIENT_DUMMIES with the gradient subtracting p_i: every
+  // neighbour, dummies included, carries the exact linear field, so the
+  // corrected gradient is exact to rounding (pressures ~1e3 Pa, ~40 terms:
+  // ~1e-12 relative). A dummy left at p = 0 would break this by O(1).
+  NumericsConfig num = method_preset(Method::Smps);
+  num.wall_pressure = WallPressure::SolvedGradientDummies;
+  num.gradient_reference = PressureReference::Own;
+  Tank t(num);
+  EXPECT_LT(worst_imbalance_below(t, below_the_surface_support(t)), 1e-9);
+}
+
+TEST(WallPressure, WithoutThemTheFirstDummyLayerIsMissingAndDrawsTheFluidToTheWall) {
+  // WALL_SOLVED leaves the dummies out, and the gradient's support (3.6 l0)
+  // reaches the first dummy layer (3 l0 from the first fluid column): that
+  // neighbourhood is one-sided, sum_j r_ij w_ij / n_j points away from the
+  // wall, and the paper's (p_i - p_min) times it gives a force towards the
+  // wall, above rounding. In 3D it draws the corner particles into the
+  // channel where three wall lattices meet. With the dummies extrapolated
+  // the force on the first column at mid-depth is smaller.
+  const auto horizontal_force_at_left_wall = [](WallPressure mode) {
+    NumericsConfig num = method_preset(Method::Smps);
+    num.wall_pressure = mode;
+    Tank t(num);
+    WallPressureModel<2> walls(num, Tank::kRho, t.gravity());
+    auto gradient = make_pressure_gradient<2>(num, t.disc.kernels());
+    std::vector<std::uint8_t> fluid(t.ps.size());
+    for (std::size_t i = 0; i < t.ps.size(); ++i) fluid[i] = t.ps.kind[i] == ParticleKind::Fluid;
+    GradientInput<2> in{t.disc.pairs(), walls.pressure_kinds(t.ps), t.ps.pressure, fluid};
+    in.dummy_gradient = walls.gradient_extrapolation();
+    std::vector<Vec<2>> grad;
+    gradient->evaluate(in, grad);
+    for (std::size_t i = 0; i < t.ps.size(); ++i) {
+      const Vec<2>& x = t.ps.position[i];
+      if (fluid[i] && x[0] < Tank::kSpacing && std::abs(x[1] - Tank::kDepth / 2) < Tank::kSpacing / 2)
+        return -grad[i][0] / Tank::kRho;  // acceleration along +x, away from the wall
+    }
+    return 0.0;
+  };
+  const double without = horizontal_force_at_left_wall(WallPressure::Solved);
+  const double with = horizontal_force_at_left_wall(WallPressure::SolvedGradientDummies);
+  EXPECT_LT(without, -1e-6 * Tank::kG);
+  EXPECT_LT(std::abs(with), std::abs(without));
+}
+
+TEST(WallPressure, GradientDummiesLeaveThePpeAsSolvedWalls) {
+  NumericsConfig num = method_preset(Method::Smps);
+  num.wall_pressure = WallPressure::SolvedGradientDummies;
+  WallPressureModel<2> walls(num, Tank::kRho, Vec<2>(0.0, -Tank::kG));
+  EXPECT_EQ(walls.extrapolation_gradient(), nullptr);
+  ASSERT_NE(walls.gradient_extrapolation(), nullptr);
+  EXPECT_DOUBLE_EQ((*walls.gradient_extrapolation())[1], -Tank::kRho * Tank::kG);
+  Tank t(num);
+  EXPECT_EQ(&walls.pressure_kinds(t.ps), &t.ps.kind);
 }
 
 TEST(WallPressure, HydrostaticTermsSatisfyThePpeRowsOfWaterAtRest) {

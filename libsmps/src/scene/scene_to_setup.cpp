@@ -83,6 +83,7 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
     c.wall_pressure = WallPressure::SolvedHydrostaticDummies;
   if (n.wall_pressure() == v1::WALL_HYDROSTATIC) c.wall_pressure = WallPressure::Hydrostatic;
   if (n.wall_pressure() == v1::WALL_SOLVED_WET) c.wall_pressure = WallPressure::SolvedWet;
+  if (n.wall_pressure() == v1::WALL_SOLVED_GRADIENT_DUMMIES) c.wall_pressure = WallPressure::SolvedGradientDummies;
   if (n.surface_pressure() == v1::SURFACE_ZERO) c.surface_pressure = SurfacePressure::Zero;
   if (n.surface_pressure() == v1::SURFACE_EXTRAPOLATED) c.surface_pressure = SurfacePressure::Extrapolated;
   if (n.surface_pressure() == v1::SURFACE_HYDROSTATIC) c.surface_pressure = SurfacePressure::Hydrostatic;

@@ -81,6 +81,7 @@ const char* to_string(WallPressure w) {
     case WallPressure::SolvedHydrostaticDummies: return "WALL_SOLVED_HYDROSTATIC_DUMMIES";
     case WallPressure::Hydrostatic: return "WALL_HYDROSTATIC";
     case WallPressure::SolvedWet: return "WALL_SOLVED_WET";
+    case WallPressure::SolvedGradientDummies: return "WALL_SOLVED_GRADIENT_DUMMIES";
   }
   return "?";
 }

@@ -225,7 +225,8 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
   stages.pressure.apply(ps, pressure_kinds, disc, rho, extrapolation, start_state ? &start : nullptr, dt, rep);
   rep.seconds_ppe = seconds_since(t_ppe);
   wall_pressure.fill_wall_pressure(ps, disc);
-  rep.gradient_fallbacks = stages.correction.apply(ps, pressure_kinds, disc, rho, extrapolation, dt);
+  rep.gradient_fallbacks =
+      stages.correction.apply(ps, pressure_kinds, disc, rho, wall_pressure.gradient_extrapolation(), dt);
   walls.update_forces(ps);
   if (stages.projection.enabled()) stages.projection.apply(ps, disc, num.reorder_interval, rho, dt, rep);
   if (num.collision) collision.apply(ps, disc.list(), num.collision_distance * setup.spacing, num.collision_restitution, dt);

@@ -24,8 +24,9 @@ enum class PpeSource { NumberDensity, MixedDivergence, ErrorCompensating, MixedC
 // extrapolated, so that only the fluid is solved for (a Neumann wall).
 // WALL_SOLVED_WET: walls solved while wet, and a wall the surface detector
 // flags (dry, above the waterline or at the contact line) extrapolated like
-// the dummies.
-enum class WallPressure { Solved, SolvedHydrostaticDummies, Hydrostatic, SolvedWet };
+// the dummies. WALL_SOLVED_GRADIENT_DUMMIES: walls solved and dummies left
+// out of the PPE, dummies extrapolated in the pressure gradient only.
+enum class WallPressure { Solved, SolvedHydrostaticDummies, Hydrostatic, SolvedWet, SolvedGradientDummies };
 // The Dirichlet value of a free-surface particle: 0 at its centre (MPS), or
 // 0 on the interface half a spacing outside it.
 enum class SurfacePressure { Zero, Extrapolated, Hydrostatic };

@@ -7,6 +7,9 @@
 //   WALL_HYDROSTATIC                 walls and dummies both carry
 //                                    p_i + G . r_ij: a Neumann wall, and
 //                                    only the fluid is solved for;
+//   WALL_SOLVED_GRADIENT_DUMMIES     as WALL_SOLVED in the PPE, and a dummy
+//                                    carries p_i + G . r_ij in the pressure
+//                                    gradient only;
 // G = rho g (fixed walls, or walls at constant velocity: a wall's own
 // acceleration is not included). The extrapolated particles appear to the
 // PPE and the gradient as dummies with an extrapolation gradient.
@@ -25,9 +28,12 @@ class WallPressureModel {
   // The kinds as the pressure sees them (walls appear as dummies under
   // WALL_HYDROSTATIC). Valid until the next call.
   const std::vector<ParticleKind>& pressure_kinds(const ParticleSet<Dim>& particles);
-  // G for the extrapolated particles, or null when dummies carry no
-  // pressure.
+  // G for the extrapolated particles as the PPE sees them, or null when
+  // dummies carry no pressure there.
   const Vec<Dim>* extrapolation_gradient() const { return extrapolate_ ? &gradient_ : nullptr; }
+  // The same as the pressure gradient sees them: also under
+  // WALL_SOLVED_GRADIENT_DUMMIES, where only the gradient extrapolates.
+  const Vec<Dim>* gradient_extrapolation() const { return extrapolate_in_gradient_ ? &gradient_ : nullptr; }
   // Under WALL_HYDROSTATIC, gives each wall particle the pressure the fluid
   // around it extrapolates to (a Shepard average of p_f + G . (x_w - x_f)
   // over its fluid neighbours, after Adami, Hu and Adams 2012), so that
@@ -37,6 +43,7 @@ class WallPressureModel {
  private:
   WallPressure mode_ = WallPressure::Solved;
   bool extrapolate_ = false;
+  bool extrapolate_in_gradient_ = false;
   Vec<Dim> gradient_ = Vec<Dim>::Zero();
   std::vector<ParticleKind> kinds_;  // work array, reused
 };
