@@ -54,9 +54,13 @@ def t_scale():
     return np.sqrt(2.0 * G / L)
 
 
+def mesh_numbers(cells_per_l):
+    """(dx, nx, ny): uniform squares of L / cells_per_l over the tank, 4 L x 3 L."""
+    return L / cells_per_l, 4 * cells_per_l, 3 * cells_per_l
+
+
 def write_case(cells_per_l, case_dir):
-    dx = L / cells_per_l
-    nx, ny = 4 * cells_per_l, 3 * cells_per_l
+    dx, nx, ny = mesh_numbers(cells_per_l)
     values = dict(LX=repr(TANK_WIDTH), LY=repr(TANK_HEIGHT), DZ=repr(dx), NX=nx, NY=ny,
                   END_TIME=repr(END_TIME), WRITE_INTERVAL=repr(WRITE_INTERVAL), DELTA_T=repr(1e-5),
                   MAX_CO=rr.MAX_CO, MAX_ALPHA_CO=rr.MAX_ALPHA_CO, MAX_DELTA_T=repr(WRITE_INTERVAL),
@@ -119,7 +123,7 @@ def main():
     results = {}
     for mesh in meshes:
         case_dir = args.workdir / "dam_break_l{}".format(mesh)
-        dx, nx, ny = L / mesh, 4 * mesh, 3 * mesh
+        dx, nx, ny = mesh_numbers(mesh)
         info_file = case_dir / "run_info.txt"
         if not args.post_only:
             print("== dam_break L/{}: {} x {} cells".format(mesh, nx, ny), flush=True)
@@ -168,7 +172,7 @@ def main():
             "water rho = 1000 kg/m^3, nu = {} m^2/s; air rho = 1 kg/m^3, nu = 1.48e-5 m^2/s; g = {} m/s^2;"
             " no surface tension".format(NU_WATER, G),
             "mesh: uniform squares of L/{} ({:.6g} m), {} x {} cells over the tank's {:.6g} m x {:.6g} m;".format(
-                mesh, L / mesh, 4 * mesh, 3 * mesh, TANK_WIDTH, TANK_HEIGHT),
+                mesh, *mesh_numbers(mesh), TANK_WIDTH, TANK_HEIGHT),
             "  no-slip floor and side walls, open top (totalPressure). maxCo = {}, maxAlphaCo = {}; MULES,"
             " cAlpha = 1; PIMPLE 1 outer x 3 correctors".format(rr.MAX_CO, rr.MAX_ALPHA_CO),
             "run: {} time steps, {} s CPU, serial under nice on a shared {}; {}".format(

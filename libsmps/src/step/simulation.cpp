@@ -204,7 +204,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
   const double rho = setup.material.density;
   StepReport rep;
 
-  const Vec<Dim>* extrapolation = wall_pressure.extrapolation_gradient();
+  const Vec<Dim>* ppe_extrapolation = wall_pressure.extrapolation_gradient();
 
   const double dt = time_step(dt_cap);
   const bool start_state = stages.pressure.needs_start_state();
@@ -222,7 +222,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
   const std::vector<ParticleKind>& pressure_kinds = wall_pressure.pressure_kinds(ps);
   rep.surface_particles = stages.surface.apply(ps, pressure_kinds, disc);
   const auto t_ppe = Clock::now();
-  stages.pressure.apply(ps, pressure_kinds, disc, rho, extrapolation, start_state ? &start : nullptr, dt, rep);
+  stages.pressure.apply(ps, pressure_kinds, disc, rho, ppe_extrapolation, start_state ? &start : nullptr, dt, rep);
   rep.seconds_ppe = seconds_since(t_ppe);
   wall_pressure.fill_wall_pressure(ps, disc);
   rep.gradient_fallbacks =

@@ -6,10 +6,7 @@ namespace smps {
 
 template <int Dim>
 WallPressureModel<Dim>::WallPressureModel(const NumericsConfig& num, double rho, const Vec<Dim>& g)
-    : mode_(num.wall_pressure),
-      extrapolate_(num.wall_pressure != WallPressure::Solved && num.wall_pressure != WallPressure::SolvedGradientDummies),
-      extrapolate_in_gradient_(num.wall_pressure != WallPressure::Solved),
-      gradient_(rho * g) {}
+    : mode_(num.wall_pressure), gradient_(rho * g) {}
 
 template <int Dim>
 const std::vector<ParticleKind>& WallPressureModel<Dim>::pressure_kinds(const ParticleSet<Dim>& ps) {

@@ -9,12 +9,9 @@ enum class Method { Smps, Mps, SmpsPlus };
 enum class KernelType { Rational, SphQuintic, ModifiedQuintic };
 enum class GradientScheme { Mps, Symmetric };
 enum class GradientFallback { Scalar, Mps };
-// What a pressure gradient subtracts from p_j: p_i_min (min over i and its
-// neighbours: every pair force repulsive, the paper) or p_i (exact for
-// linear fields).
-// What the gradients subtract from p_j: the minimum over the particle and its
-// neighbours (the paper), p_i itself, or the minimum inside the fluid and p_i
-// on the free surface.
+// What the gradients subtract from p_j: p_i_min, the minimum over i and its
+// neighbours (every pair force repulsive: the paper), p_i itself (exact for
+// linear fields), or the minimum inside the fluid and p_i on the free surface.
 enum class PressureReference { Minimum, Own, MinimumInterior };
 enum class PpeSource { NumberDensity, MixedDivergence, ErrorCompensating, MixedCorrected };
 // What pressure wall and dummy particles carry: walls solved in the PPE and

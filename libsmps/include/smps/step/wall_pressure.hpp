@@ -30,10 +30,12 @@ class WallPressureModel {
   const std::vector<ParticleKind>& pressure_kinds(const ParticleSet<Dim>& particles);
   // G for the extrapolated particles as the PPE sees them, or null when
   // dummies carry no pressure there.
-  const Vec<Dim>* extrapolation_gradient() const { return extrapolate_ ? &gradient_ : nullptr; }
+  const Vec<Dim>* extrapolation_gradient() const {
+    return mode_ == WallPressure::Solved || mode_ == WallPressure::SolvedGradientDummies ? nullptr : &gradient_;
+  }
   // The same as the pressure gradient sees them: also under
   // WALL_SOLVED_GRADIENT_DUMMIES, where only the gradient extrapolates.
-  const Vec<Dim>* gradient_extrapolation() const { return extrapolate_in_gradient_ ? &gradient_ : nullptr; }
+  const Vec<Dim>* gradient_extrapolation() const { return mode_ == WallPressure::Solved ? nullptr : &gradient_; }
   // Under WALL_HYDROSTATIC, gives each wall particle the pressure the fluid
   // around it extrapolates to (a Shepard average of p_f + G . (x_w - x_f)
   // over its fluid neighbours, after Adami, Hu and Adams 2012), so that
@@ -42,8 +44,6 @@ class WallPressureModel {
 
  private:
   WallPressure mode_ = WallPressure::Solved;
-  bool extrapolate_ = false;
-  bool extrapolate_in_gradient_ = false;
   Vec<Dim> gradient_ = Vec<Dim>::Zero();
   std::vector<ParticleKind> kinds_;  // work array, reused
 };
