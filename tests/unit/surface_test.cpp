@@ -128,6 +128,47 @@ TEST(DistributionSurface, KeepsTheSecondRowAtAWallInsideWhenItMoves) {
   }
 }
 
+// A wall particle of the tank's floor whose fluid above has risen a little
+// (at the H/40 tank's bottom corner, 0.1 l0 by t = 1.5 s) falls below
+// beta n0 by density. It is under the whole depth of water, not on the free
+// surface: p = 0 there pulls the pressure of the whole tank down by half
+// for a step and up by as much the next. A wall is on the surface only
+// where the water ends: where no fluid is within its density radius, or
+// where its fluid neighbours are themselves on the surface.
+TEST(DistributionSurface, LeavesASubmergedWallInsideWhenTheFluidAboveItRises) {
+  NumericsConfig num = method_preset(Method::SmpsPlus);
+  num.surface_rule = SurfaceRule::Distribution;
+  Tank t(num);
+  constexpr double l0 = Tank::kSpacing;
+  const Vec<2> floor_wall(1.5 * l0, -0.5 * l0);
+  std::size_t w = t.ps.size();
+  for (std::size_t i = 0; i < t.ps.size(); ++i) {
+    if (t.ps.kind[i] == ParticleKind::Wall && (t.ps.position[i] - floor_wall).norm() < 0.01 * l0) w = i;
+    if (t.ps.kind[i] == ParticleKind::Fluid && (t.ps.position[i] - floor_wall).norm() < 1.2 * l0)
+      t.ps.position[i][1] += 0.15 * l0;
+  }
+  ASSERT_LT(w, t.ps.size());
+  t.disc.use_positions(t.ps.position);
+  std::vector<double> n;
+  number_density(t.disc.pairs(), t.disc.kernels().density, n);
+  ASSERT_LT(n[w], num.surface_beta * t.disc.kernels().ref_density.n0);  // the density test alone flags it
+  const std::vector<std::uint8_t> flag = surface_flags(num, t.disc, t.ps.kind, l0);
+  EXPECT_EQ(flag[w], 0);
+  // Above the water the density test decides, as before.
+  const double wall_limit = num.surface_beta * t.disc.kernels().ref_density.n0;
+  std::size_t dry = 0;
+  for (std::size_t i = 0; i < t.ps.size(); ++i) {
+    if (t.ps.kind[i] != ParticleKind::Wall) continue;
+    const double y = t.ps.position[i][1];
+    if (y < Tank::kDepth - 3 * l0) EXPECT_EQ(flag[i], 0) << "submerged wall at " << t.ps.position[i].transpose();
+    if (y > Tank::kDepth + 3 * l0) {
+      EXPECT_EQ(flag[i] != 0, n[i] < wall_limit) << "dry wall at " << t.ps.position[i].transpose();
+      dry += flag[i];
+    }
+  }
+  EXPECT_GT(dry, 0u);
+}
+
 TEST(SurfaceDirichlet, ExtrapolatedValueIsHalfASpacingOfHydrostaticHead) {
   // On the lattice with the exact field, the least-squares gradient at a top
   // particle is rho g exactly (a linear field), and the outward normal is +y

@@ -10,30 +10,40 @@ std::size_t DistributionSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::v
   flag.assign(np, 0);
   const double offset2 = c_.centroid_offset * c_.centroid_offset;
   std::size_t surface = 0;
+  // Fluid first: a wall's test below reads its fluid neighbours' flags.
   parallel_region(threads_for(np), [&] {
-#pragma omp for schedule(static) reduction(+ : surface)
+#pragma omp for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
-      if (in.kind[i] == ParticleKind::Dummy) continue;
-      bool on_surface;
-      if (in.kind[i] == ParticleKind::Wall) {
-        on_surface = wall_density_.below(in.number_density[i]);
-      } else {
-        double sw = 0.0;
-        Vec<Dim> centroid = Vec<Dim>::Zero();
-        for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
-          Pair<Dim> p;
-          if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
-          if (in.kind[p.j] == ParticleKind::Wall && dry_wall_.below(in.number_density[p.j])) continue;
-          const double w = in.density.value(p.d);
-          sw += w;
-          centroid += w * p.r;
-        }
-        on_surface = !(sw > 0.0) || (centroid / sw).squaredNorm() > offset2;
+      if (in.kind[i] != ParticleKind::Fluid) continue;
+      double sw = 0.0;
+      Vec<Dim> centroid = Vec<Dim>::Zero();
+      for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k) {
+        Pair<Dim> p;
+        if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
+        if (in.kind[p.j] == ParticleKind::Wall && dry_wall_.below(in.number_density[p.j])) continue;
+        const double w = in.density.value(p.d);
+        sw += w;
+        centroid += w * p.r;
       }
-      flag[i] = on_surface ? 1 : 0;
-      surface += on_surface;
+      flag[i] = (!(sw > 0.0) || (centroid / sw).squaredNorm() > offset2) ? 1 : 0;
     }
   });
+  parallel_region(threads_for(np), [&] {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (in.kind[i] != ParticleKind::Wall || !wall_density_.below(in.number_density[i])) continue;
+      bool wetted = false, at_surface = false;
+      for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i) && !at_surface; ++k) {
+        Pair<Dim> p;
+        if (in.kind[in.pairs.list().indices()[k]] != ParticleKind::Fluid) continue;
+        if (!in.pairs.within(in.density, i, k, p) || p.d >= in.density.radius()) continue;
+        wetted = true;
+        at_surface = flag[p.j] != 0;
+      }
+      flag[i] = (!wetted || at_surface) ? 1 : 0;
+    }
+  });
+  for (std::size_t i = 0; i < np; ++i) surface += flag[i];
   return surface;
 }
 

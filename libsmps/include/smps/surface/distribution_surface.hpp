@@ -15,6 +15,11 @@
 // the exact one); a compressed top row stays one-sided, so it is still
 // flagged. Walls are judged by density (n* < beta n0), as in
 // DENSITY_AND_DISTRIBUTION: their neighbourhood is one-sided by construction.
+// But a wall below beta n0 is on the surface only where the water ends: no
+// fluid within its density radius, or a fluid neighbour on the surface. A
+// floor particle whose fluid has risen 0.1 l0 falls below beta n0 under the
+// whole depth of the tank, and p = 0 there swings the tank's pressure by
+// half, down one step and up the next.
 // A dry wall (above the water) is left out of the fluid's centroid: it is
 // where the fluid ends, not more fluid. Counted, the walls above a 3D tank's
 // top corner pull its centroid to 0.21 l0 (0.38 l0 mid-surface), and the
