@@ -90,6 +90,7 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.surface_pressure() == v1::SURFACE_VISCOUS_STRESS) c.surface_pressure = SurfacePressure::ViscousStress;
   if (n.shifting() == v1::SHIFTING_NONE) c.shifting = Shifting::None;
   if (n.shifting() == v1::SHIFTING_FICKIAN) c.shifting = Shifting::Fickian;
+  if (n.shifting() == v1::SHIFTING_FICKIAN_MEAN_FRAME) c.shifting = Shifting::FickianMeanFrame;
   if (n.has_shifting_coefficient()) c.shifting_coefficient = n.shifting_coefficient();
   if (n.has_shifting_max()) c.shifting_max = n.shifting_max();
   if (n.position_correction() == v1::POSITION_CORRECTION_NONE) c.position_correction = PositionCorrection::None;
@@ -98,6 +99,8 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.has_position_correction_max()) c.position_correction_max = n.position_correction_max();
   if (n.wall_velocity() == v1::WALL_VELOCITY_PRESCRIBED) c.wall_velocity = WallVelocity::Prescribed;
   if (n.wall_velocity() == v1::WALL_VELOCITY_MIRRORED) c.wall_velocity = WallVelocity::NoSlipMirrored;
+  if (n.collision_velocity() == v1::COLLISION_RELATIVE) c.collision_velocity = CollisionVelocity::Relative;
+  if (n.collision_velocity() == v1::COLLISION_NON_AFFINE) c.collision_velocity = CollisionVelocity::NonAffine;
   if (n.surface_rule() == v1::DENSITY_THRESHOLD) c.surface_rule = SurfaceRule::DensityThreshold;
   if (n.surface_rule() == v1::DENSITY_AND_DISTRIBUTION) c.surface_rule = SurfaceRule::DensityAndDistribution;
   if (n.surface_rule() == v1::EIGENVALUE_SCAN) c.surface_rule = SurfaceRule::EigenvalueScan;

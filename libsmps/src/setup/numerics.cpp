@@ -100,6 +100,7 @@ const char* to_string(Shifting s) {
   switch (s) {
     case Shifting::None: return "SHIFTING_NONE";
     case Shifting::Fickian: return "SHIFTING_FICKIAN";
+    case Shifting::FickianMeanFrame: return "SHIFTING_FICKIAN_MEAN_FRAME";
   }
   return "?";
 }
@@ -108,6 +109,14 @@ const char* to_string(PositionCorrection c) {
   switch (c) {
     case PositionCorrection::None: return "POSITION_CORRECTION_NONE";
     case PositionCorrection::DensityProjection: return "DENSITY_PROJECTION";
+  }
+  return "?";
+}
+
+const char* to_string(CollisionVelocity v) {
+  switch (v) {
+    case CollisionVelocity::Relative: return "COLLISION_RELATIVE";
+    case CollisionVelocity::NonAffine: return "COLLISION_NON_AFFINE";
   }
   return "?";
 }

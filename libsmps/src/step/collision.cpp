@@ -1,13 +1,56 @@
 #include "smps/step/collision.hpp"
 
+#include <cmath>
+
+#include <Eigen/LU>
+
 #include "smps/common/parallel.hpp"
 
 namespace smps {
+
+namespace {
+
+// Below this det(M)/(trace(M)/d)^d the neighbourhood is too one-sided for a
+// gradient (the symmetric gradient's default fallback ratio).
+constexpr double kMinDetRatio = 0.2;
+
+}  // namespace
+
+template <int Dim>
+void Collision<Dim>::velocity_gradients(const ParticleSet<Dim>& ps, const NeighborList<Dim>& list, double rc) {
+  const auto& idx = list.indices();
+  const double re = gradient_radius_;
+  gradient_.resize(ps.size());
+  parallel_for(ps.size(), [&](std::size_t i) {
+    gradient_[i].setZero();
+    if (ps.kind[i] != ParticleKind::Fluid) return;
+    bool close = false;
+    Mat moment = Mat::Zero(), du_dr = Mat::Zero();
+    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+      const std::uint32_t j = idx[k];
+      if (ps.kind[j] == ParticleKind::Dummy) continue;
+      const Vec<Dim> r = ps.position[j] - ps.position[i];
+      const double d2 = r.squaredNorm();
+      if (d2 >= re * re || d2 <= 0.0) continue;
+      const double d = std::sqrt(d2);
+      close = close || d < rc;
+      const double w = (re / d - 1.0) / d2;
+      moment += w * r * r.transpose();
+      du_dr += w * (ps.velocity[j] - ps.velocity[i]) * r.transpose();
+    }
+    if (!close) return;
+    const double scale = moment.trace() / Dim;
+    if (!(scale > 0.0) || moment.determinant() < kMinDetRatio * std::pow(scale, Dim)) return;
+    gradient_[i] = du_dr * moment.inverse();  // u_j - u_i = G r_ij for a linear field
+  });
+}
 
 template <int Dim>
 void Collision<Dim>::apply(ParticleSet<Dim>& ps, const NeighborList<Dim>& list, double rc, double e, double dt) {
   const auto& idx = list.indices();
   const std::size_t n = ps.size();
+  const bool non_affine = velocity_ == CollisionVelocity::NonAffine;
+  if (non_affine) velocity_gradients(ps, list, rc);
   du_.resize(n);
   parallel_for(n, [&](std::size_t i) {
     if (ps.kind[i] != ParticleKind::Fluid) return;
@@ -18,9 +61,13 @@ void Collision<Dim>::apply(ParticleSet<Dim>& ps, const NeighborList<Dim>& list, 
       const double d = r.norm();
       if (d >= rc || d <= 0.0) continue;
       const Vec<Dim> nrm = r / d;
-      const double approach = (ps.velocity[i] - ps.velocity[j]).dot(nrm);
+      const bool fluid_pair = ps.kind[j] == ParticleKind::Fluid;
+      Vec<Dim> relative = ps.velocity[i] - ps.velocity[j];
+      // Against a wall the whole approach counts: the wall does not strain.
+      if (non_affine && fluid_pair) relative += 0.5 * (gradient_[i] + gradient_[j]) * r;
+      const double approach = relative.dot(nrm);
       if (approach <= 0.0) continue;
-      const double share = ps.kind[j] == ParticleKind::Fluid ? 0.5 : 1.0;  // equal mass, or a rigid wall
+      const double share = fluid_pair ? 0.5 : 1.0;  // equal mass, or a rigid wall
       du -= (share * (1.0 + e) * approach) * nrm;
     }
     du_[i] = du;

@@ -13,7 +13,8 @@ constexpr double kAntiClumping = 0.2;  // R of Lind et al. (2012), exponent 4
 
 template <int Dim>
 ParticleShifting<Dim>::ParticleShifting(const NumericsConfig& num, double l0)
-    : enabled_(num.shifting == Shifting::Fickian),
+    : enabled_(num.shifting == Shifting::Fickian || num.shifting == Shifting::FickianMeanFrame),
+      mean_frame_(num.shifting == Shifting::FickianMeanFrame),
       l0_(l0),
       coefficient_(num.shifting_coefficient),
       max_shift_(num.shifting_max * l0),
@@ -46,6 +47,16 @@ double ParticleShifting<Dim>::apply(ParticleSet<Dim>& ps, const Discretisation<D
       }
     }
   }
+  Vec<Dim> frame = Vec<Dim>::Zero();
+  if (mean_frame_) {
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (ps.kind[i] == ParticleKind::Fluid) {
+        frame += ps.velocity[i];
+        ++fluid;
+      }
+    if (fluid) frame /= static_cast<double>(fluid);
+  }
   double largest = 0.0;
   parallel_region(threads_for(n), [&] {
 #pragma omp for schedule(static) reduction(max : largest)
@@ -62,7 +73,7 @@ double ParticleShifting<Dim>::apply(ParticleSet<Dim>& ps, const Discretisation<D
         // grad_i W(|x_i - x_j|) = W'(d) (x_i - x_j) / d = -W'(d) r_ij / d
         grad_c -= (volume_ * (1.0 + kAntiClumping * r2 * r2) * kernel_.first(d) / d) * r;
       }
-      const double diffusion = coefficient_ * l0_ * ps.velocity[i].norm() * dt;
+      const double diffusion = coefficient_ * l0_ * (ps.velocity[i] - frame).norm() * dt;
       Vec<Dim> dr = -diffusion * grad_c;
       if (near_surface_[i]) {
         const double g = grad_c.norm();

@@ -95,6 +95,7 @@ void Simulation<Dim>::Impl::configure(const SceneSetup& next) {
   stages.pressure.set_body_force(setup.material.density * gravity);
   stages.pressure.set_dynamic_viscosity(setup.material.density * setup.material.kinematic_viscosity);
   wall_pressure = WallPressureModel<Dim>(setup.numerics, setup.material.density, gravity);
+  collision.configure(setup.numerics.collision_velocity, setup.numerics.density_kernel.radius * setup.spacing);
   if (setup.numerics.threads > 0) omp_set_num_threads(setup.numerics.threads);
 }
 

@@ -31,7 +31,9 @@ enum class SurfacePressure { Zero, Extrapolated, Hydrostatic, ViscousStress };
 // Particle shifting after the correction: none, or Fickian shifting (Lind et
 // al. 2012) with the normal component removed at the free surface (Khayyer,
 // Gotoh and Shimizu 2017).
-enum class Shifting { None, Fickian };
+// FickianMeanFrame measures the speed in D = A l0 |u| dt from the fluid's
+// mean velocity, so that a uniform motion shifts nothing.
+enum class Shifting { None, Fickian, FickianMeanFrame };
 // A second projection after the correction that moves the particles, not
 // their velocities, back towards the lattice's number density (the
 // density-invariance step of Hu and Adams 2007): the velocity can then be
@@ -43,6 +45,10 @@ enum class PositionCorrection { None, DensityProjection };
 // that the velocity vanishes on the wet face itself (Adami, Hu and Adams
 // 2012, eq. 23; Morris, Fox and Zhu 1997).
 enum class WallVelocity { Prescribed, NoSlipMirrored };
+// The approach speed the collision model takes away: the pair's relative
+// velocity (Koshizuka, Nobe and Oka 1998), or its part that the local
+// linear flow does not explain.
+enum class CollisionVelocity { Relative, NonAffine };
 enum class SurfaceRule { DensityThreshold, DensityAndDistribution, EigenvalueScan, Distribution };
 enum class LinearSolverKind { Cholmod, Pcg, AmgPcg };
 
@@ -58,6 +64,7 @@ const char* to_string(WallPressure);
 const char* to_string(SurfacePressure);
 const char* to_string(Shifting);
 const char* to_string(PositionCorrection);
+const char* to_string(CollisionVelocity);
 const char* to_string(WallVelocity);
 
 struct KernelSpec {
@@ -99,6 +106,7 @@ struct NumericsConfig {
   bool collision = false;
   double collision_distance = 0.5;  // l0
   double collision_restitution = 0.2;
+  CollisionVelocity collision_velocity = CollisionVelocity::Relative;
   double courant = 0.2;
   double viscous_number = 0.125;
   double max_dt = 1e-3;

@@ -9,7 +9,10 @@
 // wall and dummy neighbours (so that no particle is pushed into a wall). At
 // the free surface, and next to it, the normal component is removed
 // (Khayyer, Gotoh and Shimizu 2017): shifting there would push particles out
-// of the fluid. Each shift is capped at shifting_max l0.
+// of the fluid. Each shift is capped at shifting_max l0. Under
+// SHIFTING_FICKIAN_MEAN_FRAME the speed in D is |u_i - U|, U the fluid's mean
+// velocity: |u_i| shifts the corners of a block in free fall, whose exact
+// solution is a rigid fall, and a frame moving with it would not.
 #include <vector>
 
 #include "smps/step/discretisation.hpp"
@@ -27,7 +30,7 @@ class ParticleShifting {
   double apply(ParticleSet<Dim>& particles, const Discretisation<Dim>& disc, double dt);
 
  private:
-  bool enabled_ = false;
+  bool enabled_ = false, mean_frame_ = false;
   double l0_ = 0.0, coefficient_ = 0.0, max_shift_ = 0.0;
   Kernel kernel_;
   double w_l0_ = 1.0, volume_ = 1.0;
