@@ -41,10 +41,14 @@ DIVERGENCE_FREE = mixed_corrected(0)
 PROJECTION = ["numerics.position_correction=DENSITY_PROJECTION"]
 DISTRIBUTION = ["numerics.surface_rule=DISTRIBUTION"]
 # The base of the SMPS_PLUS+... columns: the recommended preset as it was before it moved its collision model
-# from 0.5 l0 to 0.9 l0 (the SMPS_PLUS+collision-0.9 column) and took the centroid test beside the density test
-# on the free surface; pinned so that each column still shows what its option buys on the base it was measured on.
+# from 0.5 l0 to 0.9 l0 (the SMPS_PLUS+collision-0.9 column), took the centroid test beside the density test on
+# the free surface (SMPS_PLUS+collision-0.9+density-and-distribution), and then the corrected source, the density
+# projection, shifting and the centroid test alone (SMPS_PLUS); pinned so that each column still shows what its
+# option buys on the base it was measured on.
 PLUS = ["numerics.method=SMPS_PLUS", "numerics.collision_distance=0.5", "numerics.surface_rule=DENSITY_THRESHOLD",
-        "numerics.surface_neighbor_ratio=0.85"]
+        "numerics.surface_neighbor_ratio=0.85", "numerics.ppe_source=MIXED_DIVERGENCE",
+        "numerics.mixed_source_gamma=0.05", "numerics.position_correction=POSITION_CORRECTION_NONE",
+        "numerics.shifting=SHIFTING_NONE", "numerics.wall_pressure=WALL_SOLVED", "numerics.fallback_det_ratio=0.2"]
 GRADIENT_DUMMIES = ["numerics.wall_pressure=WALL_SOLVED_GRADIENT_DUMMIES"]
 EARLY_FALLBACK = ["numerics.fallback_det_ratio=0.8"]
 
@@ -128,6 +132,21 @@ TECHNIQUES = {
     # damps the pairs that close in at the tank's contact line
     # (bench/tank_energy.py) before they collide.
     "SMPS_PLUS+collision-0.9": PLUS + ["numerics.collision_distance=0.9"],
+    # ... and the centroid test beside the density test: the preset before
+    # its last move.
+    "SMPS_PLUS+collision-0.9+density-and-distribution": PLUS + [
+        "numerics.collision_distance=0.9", "numerics.surface_rule=DENSITY_AND_DISTRIBUTION",
+        "numerics.surface_neighbor_ratio=0.5"],
+    # The preset as it is now without one of what its last move added.
+    "SMPS_PLUS-shifting": ["numerics.method=SMPS_PLUS", "numerics.shifting=SHIFTING_NONE"],
+    "SMPS_PLUS-projection": ["numerics.method=SMPS_PLUS", "numerics.position_correction=POSITION_CORRECTION_NONE"],
+    "SMPS_PLUS-corrected-source": ["numerics.method=SMPS_PLUS", "numerics.ppe_source=MIXED_DIVERGENCE",
+                                   "numerics.mixed_source_gamma=0.05"],
+    # The preset as it is now with the collision model blind to the local
+    # linear flow: the elliptical drop's rows, 0.6 l0 apart along its axis of
+    # compression, are no longer stopped as if they collided.
+    "SMPS_PLUS+non-affine-collision": ["numerics.method=SMPS_PLUS",
+                                       "numerics.collision_velocity=COLLISION_NON_AFFINE"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
@@ -258,8 +277,13 @@ def write_page(data, path):
          "`SMPS_PLUS+...` columns add the options to the recommended preset instead of to SMPS "
          "(`SMPS_PLUS-prescribed-walls` takes its mirrored wall velocity away), to the preset as it was with its "
          "collision model acting from 0.5 l0 and the density test alone on the free surface (they pin those "
-         "settings); `SMPS_PLUS+collision-0.9` is the first of the preset's two moves since, and the "
-         "`SMPS_PLUS` row the preset as it is now, with the second (`DENSITY_AND_DISTRIBUTION`) as well.",
+         "settings); `SMPS_PLUS+collision-0.9` and `SMPS_PLUS+collision-0.9+density-and-distribution` are the "
+         "preset's first two moves since, and the `SMPS_PLUS` row the preset as it is now, after its third (the "
+         "corrected source with gamma 0.003, the density projection, Fickian shifting with A = 10, the centroid "
+         "test alone on the free surface, hydrostatic dummies in the gradient and the fallback from det ratio 0.8); "
+         "`SMPS_PLUS-shifting`, `SMPS_PLUS-projection` and `SMPS_PLUS-corrected-source` (the mixed source "
+         "uncorrected, gamma 0.05) take one of those away from the preset as it is now, and "
+         "`SMPS_PLUS+non-affine-collision` adds `COLLISION_NON_AFFINE` to it.",
          "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
          "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
          "## Errors", "",

@@ -149,43 +149,56 @@ NumericsConfig method_preset(Method method) {
       break;
   }
   if (method == Method::SmpsPlus) {
-    // What the benchmark and the stress suite show SMPS needs: the mixed
-    // source (Tanaka and Masunaga 2010), whose small density term keeps the
-    // volume while the divergence keeps the pressure smooth (it halves the
-    // impact-pressure noise of the dam break and the tank's energy), and
-    // the collision model for impacts, without which every method here
-    // blows up at the dam break's impact; and the spray guard, without which
-    // two splash particles squeezed together in one step pass the density
-    // test as interior and are flung out (the 2D Lobovsky dam break); and
-    // the mirrored wall velocity in the viscous term (Adami, Hu and Adams
-    // 2012), which puts no slip on the wet face instead of at the wall
-    // particles' centres: it halves the viscous drop's width error against
-    // interFoam and leaves the inviscid cases as they were; and on the free
-    // surface the gradient's own pressure as its reference, the same as the
-    // paper's minimum while p >= 0, without which a patch under tension is
-    // pushed apart from its surface.
+    // What the benchmark and the stress suite show SMPS needs.
     //
-    // The collision model acts from 0.9 l0 rather than its 0.5 l0 default:
-    // a pair of the tank at rest closing in on each other by a tenth of the
+    // The PPE source: the divergence of u* (Tanaka and Masunaga 2010's mixed
+    // source, density weight 0.003), taken with the gradient corrected on the
+    // particle's own neighbourhood, exact for a linear field on any
+    // arrangement. The uncorrected divergence of a strained lattice grew the
+    // elliptical drop's area by 18 % while its b error stayed at 2 %. The
+    // density projection of Hu and Adams (2007) puts back the volume that a
+    // near-divergence-free source leaves to drift, and Fickian shifting
+    // (Lind et al. 2012, A = 10, the normal part removed at the surface, the
+    // speed taken from the fluid's mean velocity so that a body in uniform
+    // motion is not shifted) keeps the drop's rows from closing to 0.6 l0
+    // along its axis of compression. With them the drop's area drift is
+    // 2 %, its b error 1.1 %, and the tank's pressure error 0.7 %
+    // (docs/TECHNIQUES.md).
+    n.ppe_source = PpeSource::MixedCorrected;
+    n.mixed_source_gamma = 0.003;
+    n.position_correction = PositionCorrection::DensityProjection;
+    n.shifting = Shifting::FickianMeanFrame;
+    n.shifting_coefficient = 10.0;
+    // The collision model for impacts, without which every method here blows
+    // up at the dam break's impact, acting from 0.9 l0 rather than its 0.5 l0
+    // default: a pair of the tank at rest closing in by a tenth of the
     // spacing is the start of the contact-line pair collapse that pumps the
-    // tank's kinetic energy up (docs/VALIDATION.md), and stopping it there
-    // cuts that energy fiftyfold, halves the elliptical drop's error and
-    // keeps the patch under tension whole three times as long
-    // (docs/TECHNIQUES.md, column SMPS_PLUS+collision-0.9).
-    n.ppe_source = PpeSource::MixedDivergence;
-    n.mixed_source_gamma = 0.05;
+    // tank's kinetic energy up (docs/VALIDATION.md); stopping it there cuts
+    // that energy fiftyfold.
     n.collision = true;
     n.collision_distance = 0.9;
-    // And the centroid test beside the density test on the free surface
-    // (Tanaka and Masunaga 2010's count, Khayyer, Gotoh and Shao 2009's
-    // asymmetry): particles that reach the tank's surface row from its
-    // contact lines crowd it at 0.7 l0 until its n* passes beta n0, and the
-    // density test alone then takes them for interior and solves a pressure
-    // there (2.8 % RMS error at 5.8 s of the H/40 tank, 1.4 % with it).
-    n.surface_rule = SurfaceRule::DensityAndDistribution;
-    n.surface_neighbor_ratio = 0.5;
+    // The free surface by the neighbourhood's centroid alone (Khayyer, Gotoh
+    // and Shao 2009's asymmetry), which a strained interior does not fail:
+    // the density test put a third of the drop at p = 0. With the spray
+    // guard (Tanaka and Masunaga 2010's count test), without which two
+    // splash particles squeezed together in one step pass as interior and
+    // are flung out (the 2D Lobovsky dam break).
+    n.surface_rule = SurfaceRule::Distribution;
     n.spray_neighbor_ratio = 0.5;
+    // At the walls: the mirrored wall velocity in the viscous term (Adami, Hu
+    // and Adams 2012), no slip on the wet face instead of at the wall
+    // particles' centres, which halves the viscous drop's width error; in
+    // the pressure gradient a dummy seen from i carries p_i + rho g . r_ij,
+    // without which a particle beside a wall is drawn towards it; and the
+    // scalar gradient wherever the symmetric one's matrix is not close to
+    // the lattice's (det ratio below 0.8, not 0.2), without which the patch
+    // under tension blows up at 1.2 s.
     n.wall_velocity = WallVelocity::NoSlipMirrored;
+    n.wall_pressure = WallPressure::SolvedGradientDummies;
+    n.fallback_det_ratio = 0.8;
+    // On the free surface the gradient's own pressure as its reference, the
+    // same as the paper's minimum while p >= 0, without which a patch under
+    // tension is pushed apart from its surface.
     n.gradient_reference = PressureReference::MinimumInterior;
   }
   return n;
