@@ -262,6 +262,36 @@ def _kept_lines(data):
                                                                                             key=lambda x: x[0][1])]
 
 
+# Commits that changed an option under the columns that use it: a kept row measured before one of them no longer
+# shows what its column's options do now, and the page says so until the column is run again.
+OPTION_CHANGES = [
+    ("e9e598f", "numerics.surface_rule=DISTRIBUTION",
+     "a wall particle below beta n0 is now on the free surface only where no fluid is within its density radius "
+     "or a fluid neighbour is on it"),
+]
+
+
+def _measured_before(commit, change):
+    """Whether `commit` (a kept row's source tree) is older than `change`; unknown trees count as older."""
+    import subprocess
+    known = subprocess.run(["git", "-C", REPO, "merge-base", "--is-ancestor", change, commit.split("-")[0]],
+                           capture_output=True)
+    return known.returncode != 0
+
+
+def _stale_lines(data):
+    """One line per option change with the kept columns that were measured before it."""
+    lines = []
+    for change, option, what in OPTION_CHANGES:
+        cols = list(dict.fromkeys(r["column"] for r in data["rows"] if "run" in r and r["column"] in TECHNIQUES
+                                  and option in TECHNIQUES[r["column"]]
+                                  and _measured_before(r["run"]["commit"], change)))
+        if cols:
+            lines.append(f"- measured before {change} changed `{option}` ({what}), not rerun since: "
+                         + ", ".join(f"`{c}`" for c in cols))
+    return lines
+
+
 def write_page(data, path):
     rows = data["rows"]
     L = ["# What each technique buys", "",
@@ -271,6 +301,7 @@ def write_page(data, path):
             "named below."), "",
          f"- command: `{data['meta']['command']}`; date {data['meta']['date']}, source tree {data['meta']['commit']}",
          *_kept_lines(data),
+         *_stale_lines(data),
          "- each `+` column is SMPS as the paper writes it with that one scene option added (the options are in "
          "docs/SCENES.md; the values are in `bench/techniques.py`); MPS, SMPS and SMPS_PLUS are the presets; "
          "`+divergence-free` is the mixed-corrected source with gamma = 0 (a divergence-free source), and "

@@ -161,9 +161,9 @@ NumericsConfig method_preset(Method method) {
     // (Lind et al. 2012, A = 10, the normal part removed at the surface, the
     // speed taken from the fluid's mean velocity so that a body in uniform
     // motion is not shifted) keeps the drop's rows from closing to 0.6 l0
-    // along its axis of compression. With them the drop's area drift is
-    // 2 %, its b error 1.1 %, and the tank's pressure error 0.7 %
-    // (docs/TECHNIQUES.md).
+    // along its axis of compression. With them the drop's area drift at
+    // R/40 is 2.4 % (18 % before), its b error 1.1 % (2.2 %), and the
+    // tank's pressure error 0.7 % (1.0 %) (docs/BENCHMARKS.md).
     n.ppe_source = PpeSource::MixedCorrected;
     n.mixed_source_gamma = 0.003;
     n.position_correction = PositionCorrection::DensityProjection;
