@@ -35,6 +35,13 @@ double largest_change(const ParticleSet<2>& before, const ParticleSet<2>& after)
   return d;
 }
 
+// The collision model applied once to the block, density radius 2.1 l0.
+void collide(Block& b, CollisionVelocity velocity) {
+  Collision<2> c;
+  c.configure(velocity, 2.1);
+  c.apply(b.ps, b.list, kDistance, kRestitution, kDt);
+}
+
 std::size_t centre_particle(const Block& b) {
   std::size_t c = 0;
   const Vec<2> mid(0.5 * (kSide - 1), 0.5 * (kSide - 1));
@@ -48,9 +55,7 @@ std::size_t centre_particle(const Block& b) {
 TEST(Collision, RelativeModelStopsTheRowsOfALinearFlow) {
   Block b = strained_block();
   const ParticleSet<2> before = b.ps;
-  Collision<2> c;
-  c.configure(CollisionVelocity::Relative, 2.1);
-  c.apply(b.ps, b.list, kDistance, kRestitution, kDt);
+  collide(b, CollisionVelocity::Relative);
   EXPECT_GT(largest_change(before, b.ps), 0.1);  // approach speeds are |G| l0 ~ 1
   EXPECT_NEAR((momentum(b.ps) - momentum(before)).norm(), 0.0, 1e-12);
 }
@@ -58,9 +63,7 @@ TEST(Collision, RelativeModelStopsTheRowsOfALinearFlow) {
 TEST(Collision, NonAffineModelLeavesALinearFlowAlone) {
   Block b = strained_block();
   const ParticleSet<2> before = b.ps;
-  Collision<2> c;
-  c.configure(CollisionVelocity::NonAffine, 2.1);
-  c.apply(b.ps, b.list, kDistance, kRestitution, kDt);
+  collide(b, CollisionVelocity::NonAffine);
   // G is exact for a linear field: what is left is rounding.
   EXPECT_LT(largest_change(before, b.ps), 1e-12);
 }
@@ -77,9 +80,7 @@ TEST(Collision, NonAffineModelStopsAPairThatClosesInFasterThanTheFlow) {
   constexpr double kExtra = 0.5;  // m/s towards j, on top of the flow
   b.ps.velocity[i] += kExtra * towards;
   const ParticleSet<2> before = b.ps;
-  Collision<2> c;
-  c.configure(CollisionVelocity::NonAffine, 2.1);
-  c.apply(b.ps, b.list, kDistance, kRestitution, kDt);
+  collide(b, CollisionVelocity::NonAffine);
   // The extra approach is mostly taken away from i (the gradients around i
   // see part of it as flow, so not all of it), and momentum is kept.
   const double after = (b.ps.velocity[i] - before.velocity[i]).dot(towards);
