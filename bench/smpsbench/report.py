@@ -35,9 +35,11 @@ CASE_NOTES = {
                      "n (the mixed-corrected source with gamma = 0, `+divergence-free` in docs/TECHNIQUES.md), "
                      "keeps the area; docs/TECHNIQUES.md shows what it costs elsewhere. The centre pressure "
                      "(`center_pressure`) is compared with the exact rho a² (A² - dA/dt) / 2 over the outputs after "
-                     "0.001 s: at an output counted under `p = 0 at the centre` the spread drop's interior has fallen "
-                     "below beta n0 (0.95 n0 on average at R/40, 0.0076 s) and the surface rule took the centre "
-                     "particle for free surface, so the pressure there is not solved at all.",
+                     "0.001 s. Under the density test an output counted under `p = 0 at the centre` is one where the "
+                     "spread drop's interior has fallen below beta n0 (0.95 n0 on average at R/40, 0.0076 s) and "
+                     "the centre particle was taken for free surface, so the pressure there is not solved at all; "
+                     "SMPS_PLUS's surface rule does not flag it, and its one such output at R/40 (t = 0.002 s) is a "
+                     "step whose pressure swung below 0 over most of the drop and was clipped.",
     "hydrostatic": "The pressure starts at zero everywhere, so the first outputs carry the start-up; the error is "
                    "averaged over the second half of the run.",
     "dam_break": "The measured fronts start late: in the experiments the gate takes time to lift, which a "
