@@ -35,11 +35,11 @@ double largest_change(const ParticleSet<2>& before, const ParticleSet<2>& after)
   return d;
 }
 
-// The collision model applied once to the block, density radius 2.1 l0.
+// The collision model applied once to the block, the gradient over the density kernel (2.1 l0).
 void collide(Block& b, CollisionVelocity velocity) {
   Collision<2> c;
-  c.configure(velocity, 2.1);
-  c.apply(b.ps, b.list, kDistance, kRestitution, kDt);
+  c.configure(velocity);
+  c.apply(b.ps, b.pairs(), b.density, kDistance, kRestitution, kDt);
 }
 
 std::size_t centre_particle(const Block& b) {

@@ -16,17 +16,9 @@ void divergence_corrected(const PairGeometry<Dim>& pairs, const Kernel& kernel,
   const double coef = Dim / n0;
   parallel_for(np, [&](std::size_t i) {
     if (kind[i] == ParticleKind::Dummy) return;
-    Mat<Dim> C = Mat<Dim>::Zero(), G = Mat<Dim>::Zero();
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
-      Pair<Dim> p;
-      if (!pairs.weighted(kernel, i, k, p)) continue;
-      const Vec<Dim> a = (p.w / (p.d * p.d)) * p.r;
-      C.noalias() += a * p.r.transpose();
-      G.noalias() += (u[p.j] - u[i]) * a.transpose();
-    }
-    const double mean = C.trace() / Dim;
-    const bool regular = mean > 0.0 && C.determinant() >= min_det_ratio * std::pow(mean, Dim);
-    div[i] = regular ? (G * C.inverse()).trace() : coef * G.trace();
+    Mat<Dim> C, G;
+    corrected_gradient_sums(pairs, kernel, i, u, [](std::uint32_t) { return true; }, C, G);
+    div[i] = regular_moment(C, min_det_ratio) ? (G * C.inverse()).trace() : coef * G.trace();
   });
 }
 

@@ -1,10 +1,9 @@
 #include "smps/step/collision.hpp"
 
-#include <cmath>
-
 #include <Eigen/LU>
 
 #include "smps/common/parallel.hpp"
+#include "smps/operators/corrected_divergence.hpp"
 
 namespace smps {
 
@@ -17,40 +16,36 @@ constexpr double kMinDetRatio = 0.2;
 }  // namespace
 
 template <int Dim>
-void Collision<Dim>::velocity_gradients(const ParticleSet<Dim>& ps, const NeighborList<Dim>& list, double rc) {
+void Collision<Dim>::velocity_gradients(const ParticleSet<Dim>& ps, const PairGeometry<Dim>& pairs,
+                                        const Kernel& kernel, double rc) {
+  const auto& list = pairs.list();
   const auto& idx = list.indices();
-  const double re = gradient_radius_;
   gradient_.resize(ps.size());
   parallel_for(ps.size(), [&](std::size_t i) {
     gradient_[i].setZero();
     if (ps.kind[i] != ParticleKind::Fluid) return;
     bool close = false;
-    Mat moment = Mat::Zero(), du_dr = Mat::Zero();
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+    for (std::uint32_t k = list.begin(i); k < list.end(i) && !close; ++k) {
       const std::uint32_t j = idx[k];
-      if (ps.kind[j] == ParticleKind::Dummy) continue;
-      const Vec<Dim> r = ps.position[j] - ps.position[i];
-      const double d2 = r.squaredNorm();
-      if (d2 >= re * re || d2 <= 0.0) continue;
-      const double d = std::sqrt(d2);
-      close = close || d < rc;
-      const double w = (re / d - 1.0) / d2;
-      moment += w * r * r.transpose();
-      du_dr += w * (ps.velocity[j] - ps.velocity[i]) * r.transpose();
+      const double d2 = (ps.position[j] - ps.position[i]).squaredNorm();
+      close = ps.kind[j] != ParticleKind::Dummy && d2 > 0.0 && d2 < rc * rc;
     }
     if (!close) return;
-    const double scale = moment.trace() / Dim;
-    if (!(scale > 0.0) || moment.determinant() < kMinDetRatio * std::pow(scale, Dim)) return;
-    gradient_[i] = du_dr * moment.inverse();  // u_j - u_i = G r_ij for a linear field
+    Mat<Dim> moment, du_dr;
+    corrected_gradient_sums(pairs, kernel, i, ps.velocity,
+                            [&](std::uint32_t j) { return ps.kind[j] != ParticleKind::Dummy; }, moment, du_dr);
+    if (regular_moment(moment, kMinDetRatio)) gradient_[i] = du_dr * moment.inverse();
   });
 }
 
 template <int Dim>
-void Collision<Dim>::apply(ParticleSet<Dim>& ps, const NeighborList<Dim>& list, double rc, double e, double dt) {
+void Collision<Dim>::apply(ParticleSet<Dim>& ps, const PairGeometry<Dim>& pairs, const Kernel& gradient_kernel,
+                           double rc, double e, double dt) {
+  const auto& list = pairs.list();
   const auto& idx = list.indices();
   const std::size_t n = ps.size();
   const bool non_affine = velocity_ == CollisionVelocity::NonAffine;
-  if (non_affine) velocity_gradients(ps, list, rc);
+  if (non_affine) velocity_gradients(ps, pairs, gradient_kernel, rc);
   du_.resize(n);
   parallel_for(n, [&](std::size_t i) {
     if (ps.kind[i] != ParticleKind::Fluid) return;

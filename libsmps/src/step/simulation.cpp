@@ -95,7 +95,7 @@ void Simulation<Dim>::Impl::configure(const SceneSetup& next) {
   stages.pressure.set_body_force(setup.material.density * gravity);
   stages.pressure.set_dynamic_viscosity(setup.material.density * setup.material.kinematic_viscosity);
   wall_pressure = WallPressureModel<Dim>(setup.numerics, setup.material.density, gravity);
-  collision.configure(setup.numerics.collision_velocity, setup.numerics.density_kernel.radius * setup.spacing);
+  collision.configure(setup.numerics.collision_velocity);
   if (setup.numerics.threads > 0) omp_set_num_threads(setup.numerics.threads);
 }
 
@@ -231,7 +231,9 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
       stages.correction.apply(ps, pressure_kinds, disc, rho, wall_pressure.gradient_extrapolation(), dt);
   walls.update_forces(ps);
   if (stages.projection.enabled()) stages.projection.apply(ps, disc, num.reorder_interval, rho, dt, rep);
-  if (num.collision) collision.apply(ps, disc.list(), num.collision_distance * setup.spacing, num.collision_restitution, dt);
+  if (num.collision)
+    collision.apply(ps, PairGeometry<Dim>{disc.list(), ps.position}, disc.kernels().density,
+                    num.collision_distance * setup.spacing, num.collision_restitution, dt);
   if (stages.shifting.enabled()) stages.shifting.apply(ps, disc, dt);
   remove_escaped(rep);
 

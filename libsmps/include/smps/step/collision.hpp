@@ -9,9 +9,7 @@
 // still stopped.
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "smps/neighbors/neighbor_list.hpp"
+#include "smps/neighbors/pair_geometry.hpp"
 #include "smps/setup/numerics.hpp"
 
 namespace smps {
@@ -19,28 +17,24 @@ namespace smps {
 template <int Dim>
 class Collision {
  public:
-  // gradient_radius: the support of the velocity gradient (m), used under
-  // CollisionVelocity::NonAffine.
-  void configure(CollisionVelocity velocity, double gradient_radius) {
-    velocity_ = velocity;
-    gradient_radius_ = gradient_radius;
-  }
+  void configure(CollisionVelocity velocity) { velocity_ = velocity; }
   // distance: alpha l0 (m). Gathered per particle from the pre-collision
-  // velocities, so the loop is race-free.
-  void apply(ParticleSet<Dim>& particles, const NeighborList<Dim>& list, double distance, double restitution,
-             double dt);
+  // velocities, so the loop is race-free. gradient_kernel: the support and
+  // weight of the velocity gradient (the density kernel), used under
+  // CollisionVelocity::NonAffine.
+  void apply(ParticleSet<Dim>& particles, const PairGeometry<Dim>& pairs, const Kernel& gradient_kernel,
+             double distance, double restitution, double dt);
 
  private:
-  using Mat = Eigen::Matrix<double, Dim, Dim>;
   // G of the fluid particles with a pair closer than the collision distance
   // (zero elsewhere, and where the neighbourhood's moment matrix is near
   // singular: the relative velocity decides there).
-  void velocity_gradients(const ParticleSet<Dim>& ps, const NeighborList<Dim>& list, double distance);
+  void velocity_gradients(const ParticleSet<Dim>& ps, const PairGeometry<Dim>& pairs, const Kernel& kernel,
+                          double distance);
 
   CollisionVelocity velocity_ = CollisionVelocity::Relative;
-  double gradient_radius_ = 0.0;
   std::vector<Vec<Dim>> du_;  // work arrays, reused
-  std::vector<Mat> gradient_;
+  std::vector<Mat<Dim>> gradient_;
 };
 
 extern template class Collision<2>;
