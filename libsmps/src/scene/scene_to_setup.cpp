@@ -99,6 +99,8 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.has_position_correction_max()) c.position_correction_max = n.position_correction_max();
   if (n.wall_velocity() == v1::WALL_VELOCITY_PRESCRIBED) c.wall_velocity = WallVelocity::Prescribed;
   if (n.wall_velocity() == v1::WALL_VELOCITY_MIRRORED) c.wall_velocity = WallVelocity::NoSlipMirrored;
+  if (n.viscous_laplacian() == v1::VISCOUS_LAPLACIAN_MPS) c.viscous_laplacian = ViscousLaplacian::Mps;
+  if (n.viscous_laplacian() == v1::VISCOUS_LAPLACIAN_LOCAL) c.viscous_laplacian = ViscousLaplacian::Local;
   if (n.collision_velocity() == v1::COLLISION_RELATIVE) c.collision_velocity = CollisionVelocity::Relative;
   if (n.collision_velocity() == v1::COLLISION_NON_AFFINE) c.collision_velocity = CollisionVelocity::NonAffine;
   if (n.surface_rule() == v1::DENSITY_THRESHOLD) c.surface_rule = SurfaceRule::DensityThreshold;

@@ -121,6 +121,14 @@ const char* to_string(CollisionVelocity v) {
   return "?";
 }
 
+const char* to_string(ViscousLaplacian v) {
+  switch (v) {
+    case ViscousLaplacian::Mps: return "VISCOUS_LAPLACIAN_MPS";
+    case ViscousLaplacian::Local: return "VISCOUS_LAPLACIAN_LOCAL";
+  }
+  return "?";
+}
+
 const char* to_string(WallVelocity v) {
   switch (v) {
     case WallVelocity::Prescribed: return "WALL_VELOCITY_PRESCRIBED";

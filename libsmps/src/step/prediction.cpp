@@ -8,8 +8,8 @@ namespace smps {
 
 template <int Dim>
 void Prediction<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, const WallGroups<Dim>& walls,
-                            const Vec<Dim>& gravity, double nu, WallVelocity wall_velocity, int reorder_interval,
-                            double dt, StepReport& rep) {
+                            const Vec<Dim>& gravity, double nu, WallVelocity wall_velocity,
+                            ViscousLaplacian laplacian, int reorder_interval, double dt, StepReport& rep) {
   if (nu > 0.0) {
     if (disc.refresh(ps, reorder_interval)) rep.neighbor_rebuild = true;
     disc.use_positions(ps.position);
@@ -18,7 +18,11 @@ void Prediction<Dim>::apply(ParticleSet<Dim>& ps, Discretisation<Dim>& disc, con
       mirrored_wall_velocity(disc.pairs(), disc.kernels().laplacian, ps.kind, ps.velocity, viscous_u_);
       u = &viscous_u_;
     }
-    laplacian_fluid(disc.pairs(), disc.kernels().laplacian, ps.kind, *u, disc.kernels().laplacian_coef, lap_u_);
+    if (laplacian == ViscousLaplacian::Local)
+      laplacian_fluid_local(disc.pairs(), disc.kernels().laplacian, ps.kind, *u, disc.kernels().laplacian_coef,
+                            lap_u_);
+    else
+      laplacian_fluid(disc.pairs(), disc.kernels().laplacian, ps.kind, *u, disc.kernels().laplacian_coef, lap_u_);
   }
   const std::size_t n = ps.size();
   parallel_for(n, [&](std::size_t i) {

@@ -219,7 +219,7 @@ StepReport Simulation<Dim>::Impl::step(double dt_cap) {
     start.compute(ps, disc);
   }
   prediction.apply(ps, disc, walls, gravity, setup.material.kinematic_viscosity, num.wall_velocity,
-                   reorder_before_ppe, dt, rep);
+                   num.viscous_laplacian, reorder_before_ppe, dt, rep);
   if (disc.refresh(ps, reorder_before_ppe)) rep.neighbor_rebuild = true;
   const std::vector<ParticleKind>& pressure_kinds = wall_pressure.pressure_kinds(ps);
   rep.surface_particles = stages.surface.apply(ps, pressure_kinds, disc);

@@ -49,6 +49,10 @@ enum class WallVelocity { Prescribed, NoSlipMirrored };
 // velocity (Koshizuka, Nobe and Oka 1998), or its part that the local
 // linear flow does not explain.
 enum class CollisionVelocity { Relative, NonAffine };
+// The viscous term's Laplacian: Koshizuka and Oka's, or the same pair sum
+// normalised by the particle's own second moment, which a free surface's
+// missing neighbours do not halve.
+enum class ViscousLaplacian { Mps, Local };
 enum class SurfaceRule { DensityThreshold, DensityAndDistribution, EigenvalueScan, Distribution };
 enum class LinearSolverKind { Cholmod, Pcg, AmgPcg };
 
@@ -66,6 +70,7 @@ const char* to_string(Shifting);
 const char* to_string(PositionCorrection);
 const char* to_string(CollisionVelocity);
 const char* to_string(WallVelocity);
+const char* to_string(ViscousLaplacian);
 
 struct KernelSpec {
   KernelType type = KernelType::Rational;
@@ -95,6 +100,7 @@ struct NumericsConfig {
   double position_correction_relaxation = 0.5;  // fraction of n* - n0 removed per step
   double position_correction_max = 0.05;        // largest move per step, l0
   WallVelocity wall_velocity = WallVelocity::Prescribed;
+  ViscousLaplacian viscous_laplacian = ViscousLaplacian::Mps;
   SurfaceRule surface_rule = SurfaceRule::DensityThreshold;
   double surface_beta = 0.97;
   double surface_neighbor_ratio = 0.85;
