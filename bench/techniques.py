@@ -48,7 +48,11 @@ DISTRIBUTION = ["numerics.surface_rule=DISTRIBUTION"]
 PLUS = ["numerics.method=SMPS_PLUS", "numerics.collision_distance=0.5", "numerics.surface_rule=DENSITY_THRESHOLD",
         "numerics.surface_neighbor_ratio=0.85", "numerics.ppe_source=MIXED_DIVERGENCE",
         "numerics.mixed_source_gamma=0.05", "numerics.position_correction=POSITION_CORRECTION_NONE",
-        "numerics.shifting=SHIFTING_NONE", "numerics.wall_pressure=WALL_SOLVED", "numerics.fallback_det_ratio=0.2"]
+        "numerics.shifting=SHIFTING_NONE", "numerics.wall_pressure=WALL_SOLVED", "numerics.fallback_det_ratio=0.2",
+        "numerics.viscous_laplacian=VISCOUS_LAPLACIAN_MPS"]
+# The recommended preset before it took the local viscous Laplacian (f7062bf), the base of the columns that take
+# one of its parts away.
+PLUS_F7062BF = ["numerics.method=SMPS_PLUS", "numerics.viscous_laplacian=VISCOUS_LAPLACIAN_MPS"]
 GRADIENT_DUMMIES = ["numerics.wall_pressure=WALL_SOLVED_GRADIENT_DUMMIES"]
 EARLY_FALLBACK = ["numerics.fallback_det_ratio=0.8"]
 
@@ -137,16 +141,18 @@ TECHNIQUES = {
     "SMPS_PLUS+collision-0.9+density-and-distribution": PLUS + [
         "numerics.collision_distance=0.9", "numerics.surface_rule=DENSITY_AND_DISTRIBUTION",
         "numerics.surface_neighbor_ratio=0.5"],
-    # The preset as it is now without one of what its last move added.
-    "SMPS_PLUS-shifting": ["numerics.method=SMPS_PLUS", "numerics.shifting=SHIFTING_NONE"],
-    "SMPS_PLUS-projection": ["numerics.method=SMPS_PLUS", "numerics.position_correction=POSITION_CORRECTION_NONE"],
-    "SMPS_PLUS-corrected-source": ["numerics.method=SMPS_PLUS", "numerics.ppe_source=MIXED_DIVERGENCE",
-                                   "numerics.mixed_source_gamma=0.05"],
-    # The preset as it is now with the collision model blind to the local
+    # The preset of f7062bf without one of what its move then added.
+    "SMPS_PLUS-shifting": PLUS_F7062BF + ["numerics.shifting=SHIFTING_NONE"],
+    "SMPS_PLUS-projection": PLUS_F7062BF + ["numerics.position_correction=POSITION_CORRECTION_NONE"],
+    "SMPS_PLUS-corrected-source": PLUS_F7062BF + ["numerics.ppe_source=MIXED_DIVERGENCE",
+                                                  "numerics.mixed_source_gamma=0.05"],
+    # The preset of f7062bf with the collision model blind to the local
     # linear flow: the elliptical drop's rows, 0.6 l0 apart along its axis of
     # compression, are no longer stopped as if they collided.
-    "SMPS_PLUS+non-affine-collision": ["numerics.method=SMPS_PLUS",
-                                       "numerics.collision_velocity=COLLISION_NON_AFFINE"],
+    "SMPS_PLUS+non-affine-collision": PLUS_F7062BF + ["numerics.collision_velocity=COLLISION_NON_AFFINE"],
+    # The preset as it is now with the standard viscous Laplacian: the preset
+    # of f7062bf, what the local Laplacian buys.
+    "SMPS_PLUS-local-laplacian": PLUS_F7062BF,
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
@@ -309,12 +315,14 @@ def write_page(data, path):
          "(`SMPS_PLUS-prescribed-walls` takes its mirrored wall velocity away), to the preset as it was with its "
          "collision model acting from 0.5 l0 and the density test alone on the free surface (they pin those "
          "settings); `SMPS_PLUS+collision-0.9` and `SMPS_PLUS+collision-0.9+density-and-distribution` are the "
-         "preset's first two moves since, and the `SMPS_PLUS` row the preset as it is now, after its third (the "
-         "corrected source with gamma 0.003, the density projection, Fickian shifting with A = 10, the centroid "
-         "test alone on the free surface, hydrostatic dummies in the gradient and the fallback from det ratio 0.8); "
-         "`SMPS_PLUS-shifting`, `SMPS_PLUS-projection` and `SMPS_PLUS-corrected-source` (the mixed source "
-         "uncorrected, gamma 0.05) take one of those away from the preset as it is now, and "
-         "`SMPS_PLUS+non-affine-collision` adds `COLLISION_NON_AFFINE` to it.",
+         "preset's first two moves since; its third (the corrected source with gamma 0.003, the density "
+         "projection, Fickian shifting with A = 10, the centroid test alone on the free surface, hydrostatic "
+         "dummies in the gradient and the fallback from det ratio 0.8) made the preset of f7062bf, which "
+         "`SMPS_PLUS-local-laplacian` is; `SMPS_PLUS-shifting`, `SMPS_PLUS-projection` and "
+         "`SMPS_PLUS-corrected-source` (the mixed source uncorrected, gamma 0.05) take one of those away from it, "
+         "and `SMPS_PLUS+non-affine-collision` adds `COLLISION_NON_AFFINE` to it; the `SMPS_PLUS` row is the "
+         "preset as it is now, the preset of f7062bf with the viscous Laplacian over each particle's own second "
+         "moment (`VISCOUS_LAPLACIAN_LOCAL`).",
          "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
          "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
          "## Errors", "",

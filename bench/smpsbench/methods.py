@@ -25,7 +25,8 @@ DESCRIPTIONS = {
                  "Koshizuka, Nobe and Oka (1998), acting from 0.9 l0 + the free surface by the neighbourhood's "
                  "centroid (Khayyer, Gotoh and Shao 2009's asymmetry) with the spray guard (Tanaka and Masunaga "
                  "2010's count test) + the mirrored wall velocity in the viscous term (no slip on the wet face: "
-                 "Adami, Hu and Adams 2012) + hydrostatic dummies in the pressure gradient + the scalar "
+                 "Adami, Hu and Adams 2012) + the viscous Laplacian over the particle's own second moment (the free "
+                 "surface's missing neighbours taken out of its normalisation) + hydrostatic dummies in the pressure gradient + the scalar "
                  "gradient's fallback from det ratio 0.8 + the gradient's own pressure as its reference on the "
                  "free surface (the same as the paper's minimum unless negative pressure is kept)",
     "MPS+kernel": "MPS gradient with the modified quintic kernel (3.6 l0): the kernel half of SMPS",

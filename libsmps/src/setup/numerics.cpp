@@ -202,6 +202,11 @@ NumericsConfig method_preset(Method method) {
     // the lattice's (det ratio below 0.8, not 0.2), without which the patch
     // under tension blows up at 1.2 s.
     n.wall_velocity = WallVelocity::NoSlipMirrored;
+    // The viscous Laplacian over each particle's own second moment, without
+    // which the free surface of a spreading sheet feels half its viscous
+    // force: the viscous drop (Re = 5) spreads 5.3 % wider than interFoam's
+    // at D0/30 with the standard form, 2.8 % with this one.
+    n.viscous_laplacian = ViscousLaplacian::Local;
     n.wall_pressure = WallPressure::SolvedGradientDummies;
     n.fallback_det_ratio = 0.8;
     // On the free surface the gradient's own pressure as its reference, the
