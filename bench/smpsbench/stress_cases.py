@@ -119,7 +119,7 @@ HYDRO_3D = StressCase(
 MAIN = [ROTATING, ROTATING_TENSION, droplet(1), droplet(2), droplet(4), droplet(8),
         droplet(1, collision=False), droplet(8, collision=False), COMPRESSED, HYDRO, HYDRO_3D]
 
-COURANT_VALUES = [0.2, 0.4, 0.6, 0.8, 1.0]          # 0.2 is the default
+COURANT_VALUES = [0.2, 0.4, 0.5, 0.6, 0.8, 1.0]     # 0.2 is the default; 0.5 the target every case must survive
 MAX_DT_VALUES = [0.001, 0.002, 0.004, 0.008, 0.016]  # s; 1 ms is the default
 SWEEP_STEPS = 5000                                    # steps per run of the hydrostatic max_dt sweep
 
