@@ -15,6 +15,7 @@ t = 5 s, with the time its kinetic energy leaves 5 % of KE(0)."""
 import argparse
 import concurrent.futures
 import datetime
+import functools
 import json
 import math
 import os
@@ -277,8 +278,10 @@ OPTION_CHANGES = [
 ]
 
 
+@functools.lru_cache(maxsize=None)
 def _measured_before(commit, change):
-    """Whether `commit` (a kept row's source tree) is older than `change`; unknown trees count as older."""
+    """Whether `commit` (a kept row's source tree) is older than `change`; unknown trees count as older. Cached:
+    the page asks once per row, and the rows of one run share their commit."""
     import subprocess
     known = subprocess.run(["git", "-C", REPO, "merge-base", "--is-ancestor", change, commit.split("-")[0]],
                            capture_output=True)

@@ -6,26 +6,14 @@
 
 namespace smps {
 
-template <int Dim>
-void laplacian_fluid(const PairGeometry<Dim>& pairs, const Kernel& kernel, const std::vector<ParticleKind>& kind,
-                     const std::vector<Vec<Dim>>& u, double coef, std::vector<Vec<Dim>>& out) {
-  const auto& list = pairs.list();
-  const std::size_t np = list.size();
-  out.resize(np);
-  const auto& idx = list.indices();
-  parallel_for(np, [&](std::size_t i) {
-    if (kind[i] != ParticleKind::Fluid) return;
-    Vec<Dim> s = Vec<Dim>::Zero();
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
-      s += pairs.weight(kernel, i, k) * (u[idx[k]] - u[i]);
-    out[i] = coef * s;
-  });
-}
+namespace {
 
-template <int Dim>
-void laplacian_fluid_local(const PairGeometry<Dim>& pairs, const Kernel& kernel, const std::vector<ParticleKind>& kind,
-                           const std::vector<Vec<Dim>>& u, double coef, std::vector<Vec<Dim>>& out) {
-  const double floor = 0.5 * (2.0 * Dim / coef);  // half the lattice's lambda n0
+// sum_j w_ij (u_j - u_i) of every fluid particle, scaled by coef (the
+// standard form) or by 2d over the particle's own second moment, not below
+// `floor` (the local form).
+template <int Dim, bool Local>
+void viscous_pair_sums(const PairGeometry<Dim>& pairs, const Kernel& kernel, const std::vector<ParticleKind>& kind,
+                       const std::vector<Vec<Dim>>& u, double coef, double floor, std::vector<Vec<Dim>>& out) {
   const auto& list = pairs.list();
   const std::size_t np = list.size();
   out.resize(np);
@@ -37,10 +25,28 @@ void laplacian_fluid_local(const PairGeometry<Dim>& pairs, const Kernel& kernel,
       Pair<Dim> p;
       if (!pairs.weighted(kernel, i, k, p)) continue;
       sum += p.w * (u[p.j] - u[i]);
-      second += p.w * p.d * p.d;
+      if constexpr (Local) second += p.w * p.d * p.d;
     }
-    out[i] = (2.0 * Dim / std::max(second, floor)) * sum;
+    if constexpr (Local)
+      out[i] = (2.0 * Dim / std::max(second, floor)) * sum;
+    else
+      out[i] = coef * sum;
   });
+}
+
+}  // namespace
+
+template <int Dim>
+void laplacian_fluid(const PairGeometry<Dim>& pairs, const Kernel& kernel, const std::vector<ParticleKind>& kind,
+                     const std::vector<Vec<Dim>>& u, double coef, std::vector<Vec<Dim>>& out) {
+  viscous_pair_sums<Dim, false>(pairs, kernel, kind, u, coef, 0.0, out);
+}
+
+template <int Dim>
+void laplacian_fluid_local(const PairGeometry<Dim>& pairs, const Kernel& kernel, const std::vector<ParticleKind>& kind,
+                           const std::vector<Vec<Dim>>& u, double coef, std::vector<Vec<Dim>>& out) {
+  const double floor = 0.5 * (2.0 * Dim / coef);  // half the lattice's lambda n0
+  viscous_pair_sums<Dim, true>(pairs, kernel, kind, u, coef, floor, out);
 }
 
 template void laplacian_fluid<2>(const PairGeometry<2>&, const Kernel&, const std::vector<ParticleKind>&,
