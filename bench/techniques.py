@@ -154,6 +154,9 @@ TECHNIQUES = {
     # The preset as it is now with the standard viscous Laplacian: the preset
     # of f7062bf, what the local Laplacian buys.
     "SMPS_PLUS-local-laplacian": PLUS_F7062BF,
+    # The preset as it is now, with the shifted particle's velocity carried
+    # along the local velocity gradient (Xu et al. 2009; Lind et al. 2012).
+    "SMPS_PLUS+shift-velocity-correction": ["numerics.method=SMPS_PLUS", "numerics.shifting_velocity_correction=true"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)

@@ -15,6 +15,7 @@ template <int Dim>
 ParticleShifting<Dim>::ParticleShifting(const NumericsConfig& num, double l0)
     : enabled_(num.shifting == Shifting::Fickian || num.shifting == Shifting::FickianMeanFrame),
       mean_frame_(num.shifting == Shifting::FickianMeanFrame),
+      velocity_correction_(num.shifting_velocity_correction),
       l0_(l0),
       coefficient_(num.shifting_coefficient),
       max_shift_(num.shifting_max * l0),
@@ -23,11 +24,37 @@ ParticleShifting<Dim>::ParticleShifting(const NumericsConfig& num, double l0)
       volume_(std::pow(l0, Dim)) {}
 
 template <int Dim>
+Vec<Dim> ParticleShifting<Dim>::velocity_change(const ParticleSet<Dim>& ps, const NeighborList<Dim>& list,
+                                                std::size_t i, const Vec<Dim>& dr) const {
+  using Mat = Eigen::Matrix<double, Dim, Dim>;
+  const auto& idx = list.indices();
+  const double support2 = kernel_.radius() * kernel_.radius();
+  Mat moment = Mat::Zero(), flux = Mat::Zero();  // sum w r r^T, sum w (u_j - u_i) r^T
+  for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+    const std::uint32_t j = idx[k];
+    if (ps.kind[j] != ParticleKind::Fluid) continue;
+    const Vec<Dim> r = ps.position[j] - ps.position[i];
+    const double d2 = r.squaredNorm();
+    if (d2 >= support2 || d2 <= 0.0) continue;
+    const double w = kernel_.value(std::sqrt(d2));
+    moment += w * r * r.transpose();
+    flux += w * (ps.velocity[j] - ps.velocity[i]) * r.transpose();
+  }
+  // Well posed when the smallest eigenvalue is not negligible against the
+  // mean one: det >= eps (tr / Dim)^Dim, eps small enough that a half-plane
+  // neighbourhood (a flat surface, ratio 0.3-0.5) always passes.
+  const double mean = moment.trace() / Dim;
+  if (!(mean > 0.0) || moment.determinant() < 1e-3 * std::pow(mean, Dim)) return Vec<Dim>::Zero();
+  return flux * moment.inverse() * dr;
+}
+
+template <int Dim>
 double ParticleShifting<Dim>::apply(ParticleSet<Dim>& ps, const Discretisation<Dim>& disc, double dt) {
   const auto& list = disc.list();
   const auto& idx = list.indices();
   const std::size_t n = ps.size();
   shift_.assign(n, Vec<Dim>::Zero());
+  if (velocity_correction_) dvel_.assign(n, Vec<Dim>::Zero());
   // Near the surface: a surface particle, or one with a surface neighbour
   // within the shifting kernel's support.
   near_surface_.assign(n, 0);
@@ -85,11 +112,15 @@ double ParticleShifting<Dim>::apply(ParticleSet<Dim>& ps, const Discretisation<D
       const double len = dr.norm();
       if (len > max_shift_) dr *= max_shift_ / len;
       shift_[i] = dr;
+      if (velocity_correction_) dvel_[i] = velocity_change(ps, list, i, dr);
       largest = std::max(largest, std::min(len, max_shift_));
     }
   });
   for (std::size_t i = 0; i < n; ++i)
-    if (ps.kind[i] == ParticleKind::Fluid) ps.position[i] += shift_[i];
+    if (ps.kind[i] == ParticleKind::Fluid) {
+      ps.position[i] += shift_[i];
+      if (velocity_correction_) ps.velocity[i] += dvel_[i];
+    }
   return largest;
 }
 

@@ -96,6 +96,9 @@ struct NumericsConfig {
   Shifting shifting = Shifting::None;
   double shifting_coefficient = 2.0;  // A of D = A l0 |u| dt
   double shifting_max = 0.2;          // largest shift per step, l0
+  // u_i += grad u_i . dr_i after a shift (Xu, Stansby and Laurence 2009;
+  // Lind et al. 2012): the particle takes the velocity of where it lands.
+  bool shifting_velocity_correction = false;
   PositionCorrection position_correction = PositionCorrection::None;
   double position_correction_relaxation = 0.5;  // fraction of n* - n0 removed per step
   double position_correction_max = 0.05;        // largest move per step, l0

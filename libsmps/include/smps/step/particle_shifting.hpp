@@ -13,6 +13,10 @@
 // SHIFTING_FICKIAN_MEAN_FRAME the speed in D is |u_i - U|, U the fluid's mean
 // velocity: |u_i| shifts the corners of a block in free fall, whose exact
 // solution is a rigid fall, and a frame moving with it would not.
+// With shifting_velocity_correction the particle's velocity follows it,
+// u_i += (grad u)_i dr_i (Xu, Stansby and Laurence 2009; Lind et al. 2012),
+// the gradient fitted by weighted least squares to the fluid neighbours
+// before any has moved, so that a linear flow is left exactly as it was.
 #include <vector>
 
 #include "smps/step/discretisation.hpp"
@@ -30,11 +34,16 @@ class ParticleShifting {
   double apply(ParticleSet<Dim>& particles, const Discretisation<Dim>& disc, double dt);
 
  private:
-  bool enabled_ = false, mean_frame_ = false;
+  // (grad u)_i dr_i, or zero where the fluid neighbours do not span the
+  // space (a chain of spray).
+  Vec<Dim> velocity_change(const ParticleSet<Dim>& particles, const NeighborList<Dim>& list, std::size_t i,
+                           const Vec<Dim>& dr) const;
+
+  bool enabled_ = false, mean_frame_ = false, velocity_correction_ = false;
   double l0_ = 0.0, coefficient_ = 0.0, max_shift_ = 0.0;
   Kernel kernel_;
   double w_l0_ = 1.0, volume_ = 1.0;
-  std::vector<Vec<Dim>> shift_;          // work arrays, reused
+  std::vector<Vec<Dim>> shift_, dvel_;   // work arrays, reused
   std::vector<std::uint8_t> near_surface_;
 };
 
