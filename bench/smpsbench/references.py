@@ -76,6 +76,12 @@ def droplet_impact_interfoam():
     return a[:, header.index("time")], a[:, header.index("width_over_D0")]
 
 
+def droplet_impact_interfoam_mesh(cells_per_d0):
+    """(t*, width, contact) in D0 of the paper's drop from interFoam on the mesh of D0/cells_per_d0 (40 or 80)."""
+    header, a = _read_csv_rows(os.path.join(REFERENCE, f"droplet_impact_interfoam_d{cells_per_d0}.csv"))
+    return a[:, header.index("t_star")], a[:, header.index("width_over_D0")], a[:, header.index("contact_over_D0")]
+
+
 def dambreak_interfoam():
     """(T, Z): the dam break's surge front z/L against T = t sqrt(2 g / L) from OpenFOAM interFoam on the finest
     mesh (bench/openfoam/dam_break_reference.py), released without a gate as the scene is; the file's header

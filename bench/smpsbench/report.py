@@ -432,6 +432,43 @@ def _droplet_table(data):
     return lines
 
 
+CONTACT_T_STARS = (1.5, 2.0, 2.5, 3.0, 5.0, 7.5)
+
+
+def _interfoam_mesh_sentence():
+    """How interFoam's width and contact width move from D0/40 to D0/80 at the table's times after contact."""
+    ts40, w40, c40 = ref.droplet_impact_interfoam_mesh(40)
+    ts80, w80, c80 = ref.droplet_impact_interfoam_mesh(80)
+    late = [t for t in CONTACT_T_STARS if t >= 2.0]
+    dc = [np.interp(t, ts40, c40) - np.interp(t, ts80, c80) for t in late]
+    dw = [np.interp(t, ts40, w40) - np.interp(t, ts80, w80) for t in late]
+    return (f"from D0/40 to D0/80 its contact width falls by {min(dc):.3f}-{max(dc):.3f} D0 and its width by "
+            f"{min(dw):.3f}-{max(dw):.3f} D0 at t* = {late[0]:g}-{late[-1]:g}")
+
+
+def _contact_line_table(data):
+    """Width, contact width and their difference (the rim's overhang) of the paper's drop at a few t*, for
+    interFoam on its two meshes and each method's PCG runs: where the particle and grid solutions part."""
+    head = " | ".join(f"t* = {t:g}" for t in CONTACT_T_STARS)
+    lines = [f"| solution | {head} |", "| --- | " + " | ".join("---" for _ in CONTACT_T_STARS) + " |"]
+
+    def row(name, ts, width, contact):
+        cells = [f"{np.interp(t, ts, width):.3f} / {np.interp(t, ts, contact):.3f} / "
+                 f"{np.interp(t, ts, width) - np.interp(t, ts, contact):.3f}" for t in CONTACT_T_STARS]
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+
+    for cells in (40, 80):
+        row(f"interFoam D0/{cells}", *ref.droplet_impact_interfoam_mesh(cells))
+    for m in ("MPS", "SMPS_PLUS"):
+        for s in _spacings(data, "droplet_impact"):
+            r = _one(data, case="droplet_impact", method=m, solver="PCG", spacing=s)
+            c = r["curves"] if r is not None else {}
+            if c.get("t_star") and c.get("D_over_D0") and c.get("contact_over_D0"):
+                row(f"{m} {r['resolution']}", np.array(c["t_star"]), np.array(c["D_over_D0"]),
+                    np.array(c["contact_over_D0"]))
+    return lines
+
+
 def _img(images, key, docs_dir, alt):
     p = images.get(key)
     return [f"![{alt}]({os.path.relpath(p, docs_dir)})", ""] if p else []
@@ -527,6 +564,15 @@ def write_benchmarks_md(data, images, path):
             L += _img(images, "dam_front", docs_dir, "dam-break front")
         if case == "droplet_impact":
             L += _img(images, "paper_drop", docs_dir, "droplet impact width against interFoam")
+            L += ["Where the particle and grid solutions part: the contact line. Each cell is width / contact width / "
+                  "their difference (the rim standing out beyond the wetted strip), in D0. The plate is no-slip and "
+                  "the scene has no contact-line model, the case as Fang et al. specify it. A contact line cannot "
+                  "move on a no-slip wall in the continuum (Huh and Scriven 1971, J. Colloid Interface Sci. 35: the viscous dissipation diverges "
+                  "at it); a discretisation lets it move by a slip of the order of its cell or spacing, so the "
+                  "contact width depends on the resolution logarithmically (Cox 1986, J. Fluid Mech. 168) and has no grid-converged "
+                  f"value. interFoam shows it: {_interfoam_mesh_sentence()}, while the rim's overhang grows, "
+                  "towards that of the particle solutions.", ""]
+            L += _contact_line_table(data) + [""]
         if case == "droplet_splash":
             L += _img(images, "droplet", docs_dir, "droplet width")
             L += ["Early contact: a cylinder of diameter D0 moving at V has, after sinking h = V t into the plane, "
