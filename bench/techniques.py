@@ -157,6 +157,14 @@ TECHNIQUES = {
     # The preset as it is now, with the shifted particle's velocity carried
     # along the local velocity gradient (Xu et al. 2009; Lind et al. 2012).
     "SMPS_PLUS+shift-velocity-correction": ["numerics.method=SMPS_PLUS", "numerics.shifting_velocity_correction=true"],
+    # The preset with the density term of its source taken with the SPH
+    # quintic (3 l0), smooth where the rational kernel's kink at re makes a
+    # strained lattice's density jump; and with the same kernel for every
+    # number density, the surface test's included.
+    "SMPS_PLUS+source-quintic": ["numerics.method=SMPS_PLUS",
+                                 "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}"],
+    "SMPS_PLUS+density-quintic": ["numerics.method=SMPS_PLUS",
+                                  "numerics.density_kernel={type: SPH_QUINTIC radius: 3.0}"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)

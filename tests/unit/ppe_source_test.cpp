@@ -23,7 +23,7 @@ std::vector<double> source_of(PpeSource kind, Tank& t, double dt,
   number_density(t.disc.pairs(), t.disc.kernels().density, n);
   StartState<2> start;
   start.compute(t.ps, t.disc);
-  const double n0 = t.disc.kernels().ref_density.n0;
+  const double n0 = t.disc.kernels().ref_source_density.n0;
   for (const auto& [i, e] : start_error) start.number_density[i] = n0 * (1.0 + e);
   SourceInput<2> in{t.disc.pairs(), t.ps.kind, t.ps.velocity, n, Tank::kRho, dt};
   in.start_density = &start.number_density;
@@ -41,6 +41,27 @@ TEST(PpeSource, EverySourceVanishesAtRestInside) {
   // rho g / l0 ~ 1e6 Pa/m^2; 1e-3 separates the two.
   for (PpeSource kind : {PpeSource::NumberDensity, PpeSource::MixedDivergence, PpeSource::ErrorCompensating}) {
     Tank t;
+    const auto b = source_of(kind, t, 1e-3);
+    for (std::size_t i = 0; i < t.ps.size(); ++i) {
+      const auto& x = t.ps.position[i];
+      if (t.ps.kind[i] != ParticleKind::Fluid || x[1] > Tank::kDepth - 3 * Tank::kSpacing) continue;
+      EXPECT_NEAR(b[i], 0.0, 1e-3) << to_string(kind);
+    }
+  }
+}
+
+TEST(PpeSource, SourceDensityKernelIsTheDensityTermsReference) {
+  // With numerics.source_density_kernel set apart (the SPH quintic, 3 l0),
+  // the density terms compare the start state's density with that kernel's
+  // own lattice n0: at rest inside they vanish to rounding as above. Against
+  // the rational kernel's n0 the deviation would be of order one (the two
+  // kernels' lattice sums differ), 1e9 Pa/m^2 at this dt.
+  NumericsConfig num = method_preset(Method::Smps);
+  num.source_density_kernel = KernelSpec{KernelType::SphQuintic, 3.0};
+  for (PpeSource kind : {PpeSource::MixedDivergence, PpeSource::MixedCorrected, PpeSource::ErrorCompensating}) {
+    Tank t(num);
+    ASSERT_NE(t.disc.kernels().ref_source_density.n0, t.disc.kernels().ref_density.n0);
+    t.setup.numerics.mixed_source_gamma = 0.05;
     const auto b = source_of(kind, t, 1e-3);
     for (std::size_t i = 0; i < t.ps.size(); ++i) {
       const auto& x = t.ps.position[i];

@@ -289,6 +289,20 @@ TEST(ToSetup, ExplicitFieldsOverrideThePreset) {
   EXPECT_EQ(s.numerics.density_kernel.type, smps::KernelType::Rational);
 }
 
+TEST(ToSetup, SourceDensityKernelIsTheDensityKernelUnlessSet) {
+  smps::v1::Scene scene = smps::parse_scene_text(kMinimal, "s");
+  EXPECT_FALSE(smps::to_setup(scene, "s").numerics.source_density_kernel.has_value());
+  // Only the type given: the radius is the density kernel's.
+  smps::apply_override(scene, "numerics.source_density_kernel.type=SPH_QUINTIC");
+  const smps::SceneSetup typed = smps::to_setup(scene, "s");
+  ASSERT_TRUE(typed.numerics.source_density_kernel.has_value());
+  EXPECT_EQ(typed.numerics.source_density_kernel->type, smps::KernelType::SphQuintic);
+  EXPECT_DOUBLE_EQ(typed.numerics.source_density_kernel->radius, 2.1);
+  EXPECT_EQ(typed.numerics.density_kernel.type, smps::KernelType::Rational);
+  smps::apply_override(scene, "numerics.source_density_kernel.radius=3.0");
+  EXPECT_DOUBLE_EQ(smps::to_setup(scene, "s").numerics.source_density_kernel->radius, 3.0);
+}
+
 TEST(ToSetup, ConvertsGeometryAndOutput) {
   const std::string text = std::string(kMinimal) + R"(
 gravity { y: -9.81 }

@@ -67,6 +67,11 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.has_density_kernel()) apply_kernel(n.density_kernel(), c.density_kernel);
   if (n.has_laplacian_kernel()) apply_kernel(n.laplacian_kernel(), c.laplacian_kernel);
   if (n.has_gradient_kernel()) apply_kernel(n.gradient_kernel(), c.gradient_kernel);
+  if (n.has_source_density_kernel()) {
+    KernelSpec k = c.source_density_kernel.value_or(c.density_kernel);
+    apply_kernel(n.source_density_kernel(), k);
+    c.source_density_kernel = k;
+  }
   if (n.gradient() == v1::GRADIENT_MPS) c.gradient = GradientScheme::Mps;
   if (n.gradient() == v1::GRADIENT_SYMMETRIC) c.gradient = GradientScheme::Symmetric;
   if (n.gradient_fallback() == v1::FALLBACK_SCALAR) c.gradient_fallback = GradientFallback::Scalar;

@@ -98,6 +98,8 @@ void check_numerics(Problems& p, const NumericsConfig& n) {
   check_kernel(p, "numerics.density_kernel", n.density_kernel, 1.0, false);
   check_kernel(p, "numerics.laplacian_kernel", n.laplacian_kernel, 1.0, false);
   check_kernel(p, "numerics.gradient_kernel", n.gradient_kernel, 1.0, true);
+  if (n.source_density_kernel)
+    check_kernel(p, "numerics.source_density_kernel", *n.source_density_kernel, 1.0, false);
   p.open_open("numerics.fallback_det_ratio", n.fallback_det_ratio, 0.0, 1.0);
   p.open_closed("numerics.ppe_relaxation", n.ppe_relaxation, 0.0, 1.0);
   p.non_negative("numerics.mixed_source_gamma", n.mixed_source_gamma);
@@ -172,7 +174,8 @@ void check_walls(Problems& p, const SceneSetup& s) {
     // particles across its whole support, or the wall looks like a free
     // surface and the fluid leaks through it.
     const double support = std::max({s.numerics.density_kernel.radius, s.numerics.laplacian_kernel.radius,
-                                     s.numerics.gradient_kernel.radius});
+                                     s.numerics.gradient_kernel.radius,
+                                     s.numerics.source_density_kernel.value_or(s.numerics.density_kernel).radius});
     const int needed = static_cast<int>(std::ceil(support - 0.5 - 1e-9));
     if (w.layers >= 1 && w.dummy_layers >= 0 && w.layers + w.dummy_layers < needed)
       p.add(at + ".dummy_layers", "layers + dummy_layers = " + std::to_string(w.layers + w.dummy_layers) +
@@ -275,6 +278,7 @@ std::vector<std::string> fixed_field_changes(const SceneSetup& a, const SceneSet
   fixed(a.numerics.density_kernel == b.numerics.density_kernel, "numerics.density_kernel");
   fixed(a.numerics.laplacian_kernel == b.numerics.laplacian_kernel, "numerics.laplacian_kernel");
   fixed(a.numerics.gradient_kernel == b.numerics.gradient_kernel, "numerics.gradient_kernel");
+  fixed(a.numerics.source_density_kernel == b.numerics.source_density_kernel, "numerics.source_density_kernel");
   fixed(a.numerics.neighbor_skin == b.numerics.neighbor_skin, "numerics.neighbor_skin");
   return fields;
 }

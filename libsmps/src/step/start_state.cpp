@@ -9,7 +9,11 @@ void StartState<Dim>::compute(const ParticleSet<Dim>& ps, const Discretisation<D
   // One pass over the pairs at the start-of-step positions (the other
   // stages read the pairs at the predicted ones).
   const auto& list = disc.list();
+  // The divergence with the density kernel, the number density with the
+  // source density kernel (the same one unless the scene sets it apart).
   const Kernel& w = disc.kernels().density;
+  const Kernel& ws = disc.kernels().source_density;
+  const bool same = ws.type() == w.type() && ws.radius() == w.radius();
   const double coef = Dim / disc.kernels().ref_density.n0;
   const auto& idx = list.indices();
   const std::size_t n = ps.size();
@@ -23,8 +27,8 @@ void StartState<Dim>::compute(const ParticleSet<Dim>& ps, const Discretisation<D
         const Vec<Dim> r = ps.position[j] - ps.position[i];
         const double d = r.norm();
         const double wk = w.value(d);
+        sum_w += same ? wk : ws.value(d);
         if (wk <= 0.0) continue;
-        sum_w += wk;
         div += (ps.velocity[j] - ps.velocity[i]).dot(r) * wk / (d * d);
       }
     }

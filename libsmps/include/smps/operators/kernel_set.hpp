@@ -1,7 +1,7 @@
 #pragma once
-// The three kernels a run uses (number density, Laplacian, pressure
-// gradient), each with its reference sums on the initial lattice, built once
-// from the scene's numerics.
+// The kernels a run uses (number density, Laplacian, pressure gradient, and
+// the number density of the PPE source's density term), each with its
+// reference sums on the initial lattice, built once from the scene's numerics.
 #include "smps/operators/kernel.hpp"
 #include "smps/operators/lattice_reference.hpp"
 #include "smps/setup/numerics.hpp"
@@ -9,13 +9,13 @@
 namespace smps {
 
 struct KernelSet {
-  Kernel density, laplacian, gradient;
-  LatticeReference ref_density, ref_laplacian, ref_gradient;
+  Kernel density, laplacian, gradient, source_density;
+  LatticeReference ref_density, ref_laplacian, ref_gradient, ref_source_density;
   double laplacian_coef = 0.0;  // 2d / (lambda n0) of the Laplacian kernel
 
   KernelSet() = default;
   KernelSet(const NumericsConfig& numerics, double l0, int dim);
-  // The widest support of the three (m).
+  // The widest support of them (m).
   double max_radius() const;
 };
 

@@ -17,13 +17,16 @@ template <int Dim>
 class ErrorCompensatingSource final : public PpeSourceTerm<Dim> {
  public:
   // density: the kernel of the divergence; n0: its lattice reference.
-  ErrorCompensatingSource(double n0, const Kernel& density) : n0_(n0), kernel_(density) {}
+  // n0: the density kernel's, for the divergence; density_n0: the source
+  // density kernel's, for the density deviation.
+  ErrorCompensatingSource(double n0, const Kernel& density, double density_n0)
+      : n0_(n0), density_n0_(density_n0), kernel_(density) {}
   void evaluate(const SourceInput<Dim>& in, std::vector<double>& source) override;
   const char* name() const override { return "ERROR_COMPENSATING"; }
   bool needs_start_state() const override { return true; }
 
  private:
-  double n0_;
+  double n0_, density_n0_;
   Kernel kernel_;
   std::vector<double> divergence_;  // work array, reused
 };

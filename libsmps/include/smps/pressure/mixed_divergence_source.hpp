@@ -13,13 +13,16 @@ template <int Dim>
 class MixedDivergenceSource final : public PpeSourceTerm<Dim> {
  public:
   // density: the kernel of the divergence; n0: its lattice reference.
-  MixedDivergenceSource(double gamma, double n0, const Kernel& density) : gamma_(gamma), n0_(n0), kernel_(density) {}
+  // n0: the density kernel's, for the divergence; density_n0: the source
+  // density kernel's, for the density term.
+  MixedDivergenceSource(double gamma, double n0, const Kernel& density, double density_n0)
+      : gamma_(gamma), n0_(n0), density_n0_(density_n0), kernel_(density) {}
   void evaluate(const SourceInput<Dim>& in, std::vector<double>& source) override;
   const char* name() const override { return "MIXED_DIVERGENCE"; }
   bool needs_start_state() const override { return true; }
 
  private:
-  double gamma_, n0_;
+  double gamma_, n0_, density_n0_;
   Kernel kernel_;
   std::vector<double> divergence_;  // work array, reused
 };

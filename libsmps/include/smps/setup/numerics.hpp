@@ -3,6 +3,8 @@
 // left), and the presets of the named methods. The scene adapter
 // (smps/scene/) fills this from the protobuf scene; each stage of the step
 // builds its strategy from it once (see smps/step/).
+#include <optional>
+
 namespace smps {
 
 enum class Method { Smps, Mps, SmpsPlus };
@@ -83,6 +85,9 @@ struct NumericsConfig {
   KernelSpec density_kernel{KernelType::Rational, 2.1};
   KernelSpec laplacian_kernel{KernelType::Rational, 3.1};
   KernelSpec gradient_kernel{KernelType::ModifiedQuintic, 3.6};
+  // The number density in the density term of the mixed and error-
+  // compensating sources; unset, the density kernel's.
+  std::optional<KernelSpec> source_density_kernel;
   GradientScheme gradient = GradientScheme::Symmetric;
   GradientFallback gradient_fallback = GradientFallback::Scalar;
   double fallback_det_ratio = 0.2;
@@ -138,4 +143,5 @@ struct NumericsConfig {
 // explicitly are applied on top of this by the scene adapter.
 NumericsConfig method_preset(Method method);
 
-}  // namespace smps
+}  // namespace smps#include <optional>
+

@@ -11,7 +11,7 @@ namespace smps {
 
 template <int Dim>
 struct StartState {
-  std::vector<double> number_density;  // n^k, density kernel
+  std::vector<double> number_density;  // n^k, source density kernel
   std::vector<double> divergence;      // MPS divergence of u^k, density kernel (1/s)
 
   // At the particles' current positions; the list must be fresh.
