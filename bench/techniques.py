@@ -165,6 +165,13 @@ TECHNIQUES = {
                                  "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}"],
     "SMPS_PLUS+density-quintic": ["numerics.method=SMPS_PLUS",
                                   "numerics.density_kernel={type: SPH_QUINTIC radius: 3.0}"],
+    # ... the source's quintic with the collision model blind to the local
+    # linear flow: the two events at which the elliptical drop's whole
+    # pressure jumps (a density shell crossing re, the rows reaching the
+    # collision distance) both gone.
+    "SMPS_PLUS+source-quintic+non-affine-collision": [
+        "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
+        "numerics.collision_velocity=COLLISION_NON_AFFINE"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)

@@ -39,7 +39,19 @@ CASE_NOTES = {
                      "spread drop's interior has fallen below beta n0 (0.95 n0 on average at R/40, 0.0076 s) and "
                      "the centre particle was taken for free surface, so the pressure there is not solved at all; "
                      "SMPS_PLUS's surface rule does not flag it, and its one such output at R/40 (t = 0.002 s) is a "
-                     "step whose pressure swung below 0 over most of the drop and was clipped.",
+                     "step whose pressure swung below 0 over most of the drop and was clipped. What moves the "
+                     "whole drop's pressure from one output to the next: run with steps of 1e-5 s (`smps-run "
+                     "scenes/elliptic_drop.pbtxt --set spacing=0.025 --set numerics.method=SMPS_PLUS --set "
+                     "output.output_interval=1e-5`), SMPS_PLUS's centre pressure is 0.98 of the exact value to "
+                     "step 49 and 1.43 of it from step 51: a whole shell of the strained lattice's neighbours "
+                     "crosses the rational kernel's re in those steps, the interior number density then rises 80 "
+                     "times faster, and the source's density term gamma / dt² (n - n0) / n0 turns that into "
+                     "pressure; at step 108 it falls by a quarter (to 0.7 of the exact value by step 130), when "
+                     "the rows closing along x reach the collision model's 0.9 l0 together and lose their "
+                     "approach speed. With `source_density_kernel` (the SPH "
+                     "quintic) and `collision_velocity=COLLISION_NON_AFFINE` neither happens, and the centre "
+                     "pressure stays within 0.85-1.03 of the exact one to the end at those steps; at the scene's "
+                     "own Courant-limited steps (about 4e-5 s) the swings remain (docs/TECHNIQUES.md).",
     "hydrostatic": "The pressure starts at zero everywhere, so the first outputs carry the start-up; the error is "
                    "averaged over the second half of the run.",
     "dam_break": "The measured fronts start late: in the experiments the gate takes time to lift, which a "
