@@ -69,8 +69,8 @@ void NeighborList<Dim>::bin(const std::vector<Vec<Dim>>& x, double cell_size) {
   }
   for (std::size_t c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_particles_.resize(n);
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[particle_cell_[i]]++] = static_cast<std::uint32_t>(i);
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cell_particles_[cell_fill_[particle_cell_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 template <int Dim>

@@ -50,6 +50,7 @@ class NeighborList {
   Eigen::Matrix<int, Dim, 1> cells_;
   double cell_size_ = 0.0;
   std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
+  std::vector<std::uint32_t> cell_fill_;  // bin()'s cursor per cell, kept so a rebuild allocates nothing
   // CSR list
   std::vector<std::uint32_t> offsets_, indices_;
   std::vector<Vec<Dim>> built_at_;
