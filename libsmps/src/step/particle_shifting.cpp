@@ -41,8 +41,9 @@ Vec<Dim> ParticleShifting<Dim>::velocity_change(const ParticleSet<Dim>& ps, cons
     flux += w * (ps.velocity[j] - ps.velocity[i]) * r.transpose();
   }
   // Well posed when the smallest eigenvalue is not negligible against the
-  // mean one: det >= eps (tr / Dim)^Dim, eps small enough that a half-plane
-  // neighbourhood (a flat surface, ratio 0.3-0.5) always passes.
+  // mean one: det >= 1e-3 (tr / Dim)^Dim. A half-plane neighbourhood (a flat
+  // surface) halves both eigenvalues and passes; a single line of spray has
+  // one eigenvalue zero and gets no correction.
   const double mean = moment.trace() / Dim;
   if (!(mean > 0.0) || moment.determinant() < 1e-3 * std::pow(mean, Dim)) return Vec<Dim>::Zero();
   return flux * moment.inverse() * dr;
