@@ -172,6 +172,11 @@ TECHNIQUES = {
     "SMPS_PLUS+source-quintic+non-affine-collision": [
         "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.collision_velocity=COLLISION_NON_AFFINE"],
+    # ... at half the preset's Courant number (0.1): the elliptical drop's
+    # semi-axis and area both within the bounds.
+    "SMPS_PLUS+source-quintic+non-affine-collision+courant-0.1": [
+        "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
+        "numerics.collision_velocity=COLLISION_NON_AFFINE", "numerics.courant=0.1"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
