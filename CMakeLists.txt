@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# sqrt and the like set no errno: without this each inlined sqrt keeps a
+# branch to the library call for a negative argument.
+add_compile_options(-fno-math-errno)
 
 option(SMPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMPS_BUILD_TESTS "Build the test suite" ON)
