@@ -84,8 +84,9 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
   const double r2 = radius * radius;
   offsets_.assign(n + 1, 0);
 
-  // Visits every j within the radius of particle i.
-  auto visit = [&](std::size_t i, auto&& on_neighbor) {
+  // Calls on_cell(first, last) for the particles of each of the 3^Dim cells
+  // around particle i's (cell_particles_[first, last)).
+  auto for_each_cell = [&](std::size_t i, auto&& on_cell) {
     const std::uint32_t ci = particle_cell_[i];
     Eigen::Matrix<int, Dim, 1> cc;
     std::uint32_t rest = ci;
@@ -100,7 +101,13 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
         if (k < 0 || k >= cells_[d]) return;
         c = c * static_cast<std::size_t>(cells_[d]) + static_cast<std::size_t>(k);
       }
-      for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+      on_cell(cell_start_[c], cell_start_[c + 1]);
+    });
+  };
+  // Visits every j within the radius of particle i.
+  auto visit = [&](std::size_t i, auto&& on_neighbor) {
+    for_each_cell(i, [&](std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t s = first; s < last; ++s) {
         const std::uint32_t j = cell_particles_[s];
         if (j == i) continue;
         if ((x[j] - x[i]).squaredNorm() < r2) on_neighbor(j);
@@ -111,16 +118,29 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
   if (n < kParallelMinItems) {
     // One pass, appending each row (the capacity stays from the last build):
     // at a few thousand particles the second pass over the cells that the
-    // parallel build needs costs a tenth of a step.
-    indices_.clear();
+    // parallel build needs costs a tenth of a step. Each candidate is
+    // written and the cursor moves on only if it is a neighbour: about two
+    // in three candidates are not, and a branch on that guesses wrong often.
+    std::size_t pos = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const auto row = static_cast<std::ptrdiff_t>(indices_.size());
+      const std::size_t row = pos;
       if (kind[i] != ParticleKind::Dummy) {
-        visit(i, [&](std::uint32_t j) { indices_.push_back(j); });
-        std::sort(indices_.begin() + row, indices_.end());
+        std::size_t candidates = 0;
+        for_each_cell(i, [&](std::uint32_t first, std::uint32_t last) { candidates += last - first; });
+        if (indices_.size() < pos + candidates) indices_.resize(2 * (pos + candidates));
+        const Vec<Dim> xi = x[i];
+        for_each_cell(i, [&](std::uint32_t first, std::uint32_t last) {
+          for (std::uint32_t s = first; s < last; ++s) {
+            const std::uint32_t j = cell_particles_[s];
+            indices_[pos] = j;
+            pos += static_cast<std::size_t>(((x[j] - xi).squaredNorm() < r2) & (j != i));
+          }
+        });
+        std::sort(indices_.begin() + static_cast<std::ptrdiff_t>(row), indices_.begin() + static_cast<std::ptrdiff_t>(pos));
       }
-      offsets_[i + 1] = static_cast<std::uint32_t>(indices_.size());
+      offsets_[i + 1] = static_cast<std::uint32_t>(pos);
     }
+    indices_.resize(pos);
   } else {
     // Row lengths first, so that the threads write their rows in place.
 #pragma omp parallel for schedule(static)
