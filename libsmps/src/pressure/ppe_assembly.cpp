@@ -20,10 +20,11 @@ void number_unknowns(const std::vector<ParticleKind>& kind, const std::vector<st
   }
 }
 
-// Rows are sized in a first pass on squared distances alone, an upper bound
-// (a pair within rounding of the support's edge may still have w = 0), and
-// written in a second pass that evaluates each weight once; a row that came
-// out shorter is closed up here, in order.
+// Rows are sized in a first pass, an upper bound (on squared distances alone,
+// where a pair within rounding of the support's edge may still have w = 0, or
+// the list row's length: exact_row_bounds), and written in a second pass that
+// evaluates each weight once; a row that came out shorter is closed up here,
+// in order.
 void close_up_rows(CsrMatrix& A, const std::vector<int>& fill) {
   int out = 0;
   for (int r = 0; r < A.rows; ++r) {
@@ -40,6 +41,14 @@ void close_up_rows(CsrMatrix& A, const std::vector<int>& fill) {
   A.col.resize(static_cast<std::size_t>(out));
   A.val.resize(static_cast<std::size_t>(out));
 }
+
+// Whether pass 1 counts each row's entries on the squared distances or takes
+// the list row's length, a looser bound that costs no pass over the pairs.
+// On one thread the loose bound is faster (the rows are closed up in one
+// sequential copy); from the size the loops run threaded on, the exact count
+// keeps the matrix's peak memory at its entries (about 30 a row in 2D, against
+// 50 listed pairs).
+bool exact_row_bounds(int rows) { return static_cast<std::size_t>(rows) >= kParallelMinItems; }
 
 // The reduced system (the original layout): rows of the particles off the
 // surface, entries where w > 0 between them.
@@ -59,9 +68,13 @@ void assemble_reduced(const PairGeometry<Dim>& pairs, const Kernel& laplacian, c
   parallel_for(n, [&](int r) {
     const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
     int len = 1;
-    Pair<Dim> p;
-    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
-      if (sys.unknown_of[idx[k]] >= 0 && pairs.within(laplacian, i, k, p)) ++len;
+    if (!exact_row_bounds(n)) {
+      len += static_cast<int>(list.end(i) - list.begin(i));
+    } else {
+      Pair<Dim> p;
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
+        if (sys.unknown_of[idx[k]] >= 0 && pairs.within(laplacian, i, k, p)) ++len;
+    }
     A.row_ptr[static_cast<std::size_t>(r) + 1] = len;
   });
   for (int r = 0; r < n; ++r) A.row_ptr[r + 1] += A.row_ptr[r];
@@ -133,11 +146,15 @@ void assemble_all(const PairGeometry<Dim>& pairs, const Kernel& laplacian, const
       const std::uint32_t i = sys.particle_of[static_cast<std::size_t>(r)];
       // (an upper bound unless list_pattern: see close_up_rows)
       int len = 1;
-      Pair<Dim> p;
-      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
-        if (kind[idx[k]] != ParticleKind::Dummy &&
-            (list_pattern || (!surface[i] && !surface[idx[k]] && pairs.within(laplacian, i, k, p))))
-          ++len;
+      if (!list_pattern && !exact_row_bounds(n)) {
+        len += static_cast<int>(list.end(i) - list.begin(i));
+      } else {
+        Pair<Dim> p;
+        for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
+          if (kind[idx[k]] != ParticleKind::Dummy &&
+              (list_pattern || (!surface[i] && !surface[idx[k]] && pairs.within(laplacian, i, k, p))))
+            ++len;
+      }
       A.row_ptr[static_cast<std::size_t>(r) + 1] = len;
     });
     for (int r = 0; r < n; ++r) A.row_ptr[r + 1] += A.row_ptr[r];
