@@ -127,7 +127,7 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
       if (kind[i] != ParticleKind::Dummy) {
         std::size_t candidates = 0;
         for_each_cell(i, [&](std::uint32_t first, std::uint32_t last) { candidates += last - first; });
-        if (indices_.size() < pos + candidates) indices_.resize(2 * (pos + candidates));
+        if (indices_.size() < pos + candidates) indices_.resize(pos + candidates);
         const Vec<Dim> xi = x[i];
         for_each_cell(i, [&](std::uint32_t first, std::uint32_t last) {
           for (std::uint32_t s = first; s < last; ++s) {
