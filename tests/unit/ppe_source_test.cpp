@@ -6,6 +6,7 @@
 #include "smps/operators/number_density.hpp"
 #include "smps/pressure/ppe_source.hpp"
 #include "smps/step/start_state.hpp"
+#include "smps/surface/surface_cut_support.hpp"
 #include "tank_fixture.hpp"
 
 using namespace smps;
@@ -68,6 +69,58 @@ TEST(PpeSource, SourceDensityKernelIsTheDensityTermsReference) {
       if (t.ps.kind[i] != ParticleKind::Fluid || x[1] > Tank::kDepth - 3 * Tank::kSpacing) continue;
       EXPECT_NEAR(b[i], 0.0, 1e-3) << to_string(kind);
     }
+  }
+}
+
+TEST(PpeSource, SurfaceFallbackReadsTheDensityKernelWhereTheSurfaceCutsTheSupport) {
+  // numerics.source_density_surface_fallback, the SPH quintic (3 l0) as the
+  // source density kernel, the top row of the tank at rest on the free
+  // surface. The support of a fluid particle is cut exactly in the rows less
+  // than 3 l0 under that row (3 l0 is the support's edge, where w = 0); there
+  // the density term is gamma rho / dt^2 (n^k - n0) / n0 of the rational
+  // kernel, elsewhere of the quintic (div u = 0 at rest, so the term is the
+  // whole source). Both to rounding: the same sums in the same order.
+  NumericsConfig num = method_preset(Method::Smps);
+  num.source_density_kernel = KernelSpec{KernelType::SphQuintic, 3.0};
+  num.source_density_surface_fallback = true;
+  Tank t(num);
+  const double gamma = 0.05, dt = 1e-3;
+  num.mixed_source_gamma = gamma;
+  std::vector<std::uint8_t> surface(t.ps.size(), 0);
+  for (std::size_t i = 0; i < t.ps.size(); ++i) surface[i] = t.top_row(i) ? 1 : 0;
+  std::vector<std::uint8_t> cut;
+  mark_surface_cut_support(t.disc.pairs(), t.disc.kernels().source_density, t.ps.kind, surface, cut);
+
+  StartState<2> start;
+  start.compute(t.ps, t.disc);
+  ASSERT_EQ(start.density_kernel_density.size(), t.ps.size());
+  std::vector<double> n;
+  number_density(t.disc.pairs(), t.disc.kernels().density, n);
+  const double nq0 = t.disc.kernels().ref_source_density.n0, nr0 = t.disc.kernels().ref_density.n0;
+  for (PpeSource kind : {PpeSource::MixedDivergence, PpeSource::MixedCorrected}) {
+    num.ppe_source = kind;
+    auto source = make_ppe_source<2>(num, t.disc.kernels());
+    SourceInput<2> in{t.disc.pairs(), t.ps.kind, t.ps.velocity, n, Tank::kRho, dt};
+    in.start_density = &start.number_density;
+    in.start_divergence = &start.divergence;
+    in.fallback = {&cut, &start.density_kernel_density, nr0};
+    std::vector<double> b;
+    source->evaluate(in, b);
+    std::size_t cut_rows = 0;
+    for (std::size_t i = 0; i < t.ps.size(); ++i) {
+      if (t.ps.kind[i] != ParticleKind::Fluid) {
+        EXPECT_EQ(cut[i], 0) << "only fluid particles";
+        continue;
+      }
+      const double depth = Tank::kDepth - Tank::kSpacing / 2 - t.ps.position[i][1];  // under the top row
+      EXPECT_EQ(cut[i] != 0, depth < 3 * Tank::kSpacing - 1e-9) << "depth " << depth;
+      if (surface[i]) continue;
+      cut_rows += cut[i];
+      const double e = cut[i] ? (start.density_kernel_density[i] - nr0) / nr0 : (start.number_density[i] - nq0) / nq0;
+      const double expected = gamma * Tank::kRho / (dt * dt) * e;
+      EXPECT_NEAR(b[i], expected, 1e-9 * std::abs(expected) + 1e-3) << to_string(kind) << " at depth " << depth;
+    }
+    EXPECT_GT(cut_rows, 0u);
   }
 }
 

@@ -301,6 +301,11 @@ TEST(ToSetup, SourceDensityKernelIsTheDensityKernelUnlessSet) {
   EXPECT_EQ(typed.numerics.density_kernel.type, smps::KernelType::Rational);
   smps::apply_override(scene, "numerics.source_density_kernel.radius=3.0");
   EXPECT_DOUBLE_EQ(smps::to_setup(scene, "s").numerics.source_density_kernel->radius, 3.0);
+  EXPECT_FALSE(smps::to_setup(scene, "s").numerics.source_density_surface_fallback);
+  smps::apply_override(scene, "numerics.source_density_surface_fallback=true");
+  const smps::SceneSetup fallback = smps::to_setup(scene, "s");
+  EXPECT_TRUE(fallback.numerics.source_density_surface_fallback);
+  EXPECT_TRUE(smps::validate(fallback).empty());
 }
 
 TEST(ToSetup, ConvertsGeometryAndOutput) {
@@ -396,6 +401,13 @@ TEST(Validate, MessagesNameTheFieldAndTheValue) {
   t = s;
   t.numerics.courant = std::nan("");
   EXPECT_EQ(first(t).rfind("numerics.courant: must be in (0, 1]", 0), 0u) << "NaN fails too";
+  // A fallback to the density kernel from the density kernel itself does nothing: said, not ignored.
+  t = s;
+  t.numerics.source_density_surface_fallback = true;
+  EXPECT_EQ(first(t), "numerics.source_density_surface_fallback: falls back to the density kernel, so it needs "
+                      "numerics.source_density_kernel set to another kernel");
+  t.numerics.source_density_kernel = t.numerics.density_kernel;
+  EXPECT_EQ(first(t).rfind("numerics.source_density_surface_fallback:", 0), 0u) << first(t);
 }
 
 TEST(LoadSceneFile, ValidationProblemsPointAtTheLineThatSetTheField) {

@@ -12,9 +12,8 @@ void CorrectedMixedSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vector
   const std::size_t n = in.number_density.size();
   source.resize(n);
   const double rho = in.density, dt = in.dt;
-  const auto& nk = *in.start_density;
   parallel_for(n, [&](std::size_t i) {
-    const double dev = (nk[i] - n0_) / n0_;
+    const double dev = start_density_error(in, i, n0_);
     source[i] = -rho / dt * divergence_[i] + gamma_ * rho / (dt * dt) * dev;
   });
 }

@@ -13,10 +13,9 @@ void ErrorCompensatingSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vec
   const std::size_t n = in.number_density.size();
   source.resize(n);
   const double rho = in.density, dt = in.dt;
-  const auto& nk = *in.start_density;
   const auto& divk = *in.start_divergence;
   parallel_for(n, [&](std::size_t i) {
-    const double dev = (nk[i] - density_n0_) / density_n0_;
+    const double dev = start_density_error(in, i, density_n0_);
     const double alpha1 = std::abs(dev);
     const double alpha2 = std::abs(dt * divk[i]);
     source[i] = -rho / dt * divergence_[i] - alpha1 * rho / dt * divk[i] + alpha2 * rho / (dt * dt) * dev;

@@ -12,7 +12,7 @@ void MixedDivergenceSource<Dim>::evaluate(const SourceInput<Dim>& in, std::vecto
   source.resize(n);
   const double rho = in.density, dt = in.dt;
   parallel_for(n, [&](std::size_t i) {
-    const double dev = ((*in.start_density)[i] - density_n0_) / density_n0_;
+    const double dev = start_density_error(in, i, density_n0_);
     source[i] = -rho / dt * divergence_[i] + gamma_ * rho / (dt * dt) * dev;
   });
 }

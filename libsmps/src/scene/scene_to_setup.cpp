@@ -99,6 +99,8 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.has_shifting_coefficient()) c.shifting_coefficient = n.shifting_coefficient();
   if (n.has_shifting_max()) c.shifting_max = n.shifting_max();
   if (n.has_shifting_velocity_correction()) c.shifting_velocity_correction = n.shifting_velocity_correction();
+  if (n.has_source_density_surface_fallback())
+    c.source_density_surface_fallback = n.source_density_surface_fallback();
   if (n.position_correction() == v1::POSITION_CORRECTION_NONE) c.position_correction = PositionCorrection::None;
   if (n.position_correction() == v1::DENSITY_PROJECTION) c.position_correction = PositionCorrection::DensityProjection;
   if (n.has_position_correction_relaxation()) c.position_correction_relaxation = n.position_correction_relaxation();

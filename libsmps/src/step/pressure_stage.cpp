@@ -5,6 +5,7 @@
 
 #include "smps/common/parallel.hpp"
 #include "smps/pressure/known_neighbors.hpp"
+#include "smps/surface/surface_cut_support.hpp"
 
 namespace smps {
 
@@ -14,7 +15,8 @@ PressureStage<Dim>::PressureStage(const NumericsConfig& num, const KernelSet& ke
       solver_(make_pressure_solver(num.solver, num.solver_tolerance, num.solver_max_iterations)),
       surface_(make_surface_dirichlet<Dim>(num, l0)),
       compressibility_(num.compressibility),
-      clip_negative_(num.clip_negative_pressure) {}
+      clip_negative_(num.clip_negative_pressure),
+      density_fallback_(num.source_density_surface_fallback) {}
 
 template <int Dim>
 void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleKind>& kinds,
@@ -27,6 +29,12 @@ void PressureStage<Dim>::apply(ParticleSet<Dim>& ps, const std::vector<ParticleK
   if (start) {
     in.start_density = &start->number_density;
     in.start_divergence = &start->divergence;
+    if (density_fallback_ && !start->density_kernel_density.empty()) {
+      mark_surface_cut_support(pairs, disc.kernels().source_density, kinds, ps.free_surface, surface_cut_);
+      in.fallback.where = &surface_cut_;
+      in.fallback.start_density = &start->density_kernel_density;
+      in.fallback.n0 = disc.kernels().ref_density.n0;
+    }
   }
   source_->evaluate(in, b_);
   const bool surface_zero = surface_->all_zero();

@@ -19,8 +19,9 @@ void StartState<Dim>::compute(const ParticleSet<Dim>& ps, const Discretisation<D
   const std::size_t n = ps.size();
   number_density.resize(n);
   divergence.resize(n);
+  density_kernel_density.resize(same ? 0 : n);
   parallel_for(n, [&](std::size_t i) {
-    double sum_w = 0.0, div = 0.0;
+    double sum_w = 0.0, sum_wk = 0.0, div = 0.0;
     if (ps.kind[i] != ParticleKind::Dummy) {
       for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
         const std::uint32_t j = idx[k];
@@ -29,10 +30,12 @@ void StartState<Dim>::compute(const ParticleSet<Dim>& ps, const Discretisation<D
         const double wk = w.value(d);
         sum_w += same ? wk : ws.value(d);
         if (wk <= 0.0) continue;
+        sum_wk += wk;
         div += (ps.velocity[j] - ps.velocity[i]).dot(r) * wk / (d * d);
       }
     }
     number_density[i] = sum_w;
+    if (!same) density_kernel_density[i] = sum_wk;
     divergence[i] = coef * div;
   });
 }

@@ -26,7 +26,23 @@ struct SourceInput {
   // needs_start_state() is true.
   const std::vector<double>* start_density = nullptr;
   const std::vector<double>* start_divergence = nullptr;
+  // Where `where` is set (numerics.source_density_surface_fallback: the free
+  // surface cuts the source density kernel's support), the density terms read
+  // n^k and n0 of the density kernel instead.
+  struct DensityFallback {
+    const std::vector<std::uint8_t>* where = nullptr;
+    const std::vector<double>* start_density = nullptr;
+    double n0 = 1.0;
+  } fallback;
 };
+
+// (n^k_i - n0) / n0 of the density terms, n0 the source density kernel's.
+template <int Dim>
+double start_density_error(const SourceInput<Dim>& in, std::size_t i, double n0) {
+  const auto& f = in.fallback;
+  if (f.where && (*f.where)[i]) return ((*f.start_density)[i] - f.n0) / f.n0;
+  return ((*in.start_density)[i] - n0) / n0;
+}
 
 template <int Dim>
 class PpeSourceTerm {

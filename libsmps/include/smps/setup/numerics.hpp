@@ -88,6 +88,11 @@ struct NumericsConfig {
   // The number density in the density term of the mixed and error-
   // compensating sources; unset, the density kernel's.
   std::optional<KernelSpec> source_density_kernel;
+  // Where a free-surface particle lies within the source density kernel's
+  // support, the density term of a fluid particle reads the density kernel's
+  // number density (and n0) instead: with the SPH quintic's term there, the
+  // rows under the surface of a tank at rest close up.
+  bool source_density_surface_fallback = false;
   GradientScheme gradient = GradientScheme::Symmetric;
   GradientFallback gradient_fallback = GradientFallback::Scalar;
   double fallback_det_ratio = 0.2;

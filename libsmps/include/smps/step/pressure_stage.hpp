@@ -49,7 +49,9 @@ class PressureStage {
   double dynamic_viscosity_ = 0.0;           // Pa s
   double compressibility_ = 0.0;  // 1/Pa
   bool clip_negative_ = true;
+  bool density_fallback_ = false;  // numerics.source_density_surface_fallback
   std::vector<double> b_, surface_value_;  // work arrays, reused
+  std::vector<std::uint8_t> surface_cut_;
   PpeSystem ppe_;
   // The particles' ids in the order of the last assembly: a reorder changes
   // it, and with it the meaning of the unknowns of the wider layouts.

@@ -12,6 +12,9 @@ namespace smps {
 template <int Dim>
 struct StartState {
   std::vector<double> number_density;  // n^k, source density kernel
+  // n^k with the density kernel, where the source density kernel differs
+  // (else empty): numerics.source_density_surface_fallback reads it.
+  std::vector<double> density_kernel_density;
   std::vector<double> divergence;      // MPS divergence of u^k, density kernel (1/s)
 
   // At the particles' current positions; the list must be fresh.
