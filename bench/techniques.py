@@ -177,6 +177,12 @@ TECHNIQUES = {
     "SMPS_PLUS+source-quintic+non-affine-collision+courant-0.1": [
         "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.collision_velocity=COLLISION_NON_AFFINE", "numerics.courant=0.1"],
+    # ... the source's quintic only where the free surface leaves its support
+    # whole, the rational kernel's density within 3 l0 of the surface: the
+    # tank at rest no longer closes up its top rows.
+    "SMPS_PLUS+source-quintic+surface-fallback": [
+        "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
+        "numerics.source_density_surface_fallback=true"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
