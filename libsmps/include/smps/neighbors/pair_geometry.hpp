@@ -31,7 +31,6 @@ class PairGeometry {
   PairGeometry(const NeighborList<Dim>& list, const std::vector<Vec<Dim>>& x) : list_(&list), x_(&x) {}
 
   const NeighborList<Dim>& list() const { return *list_; }
-  const std::vector<Vec<Dim>>& positions() const { return *x_; }
 
   Pair<Dim> at(std::size_t i, std::uint32_t k) const {
     Pair<Dim> p;
