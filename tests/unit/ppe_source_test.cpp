@@ -33,6 +33,15 @@ std::vector<double> source_of(PpeSource kind, Tank& t, double dt,
   source->evaluate(in, b);
   return b;
 }
+// b = 0 to rounding at the fluid particles more than 3 l0 under the surface
+// (a full neighbourhood for every kernel of these tests).
+void expect_zero_inside(const Tank& t, const std::vector<double>& b, PpeSource kind) {
+  for (std::size_t i = 0; i < t.ps.size(); ++i) {
+    const auto& x = t.ps.position[i];
+    if (t.ps.kind[i] != ParticleKind::Fluid || x[1] > Tank::kDepth - 3 * Tank::kSpacing) continue;
+    EXPECT_NEAR(b[i], 0.0, 1e-3) << to_string(kind);
+  }
+}
 }  // namespace
 
 TEST(PpeSource, EverySourceVanishesAtRestInside) {
@@ -42,12 +51,7 @@ TEST(PpeSource, EverySourceVanishesAtRestInside) {
   // rho g / l0 ~ 1e6 Pa/m^2; 1e-3 separates the two.
   for (PpeSource kind : {PpeSource::NumberDensity, PpeSource::MixedDivergence, PpeSource::ErrorCompensating}) {
     Tank t;
-    const auto b = source_of(kind, t, 1e-3);
-    for (std::size_t i = 0; i < t.ps.size(); ++i) {
-      const auto& x = t.ps.position[i];
-      if (t.ps.kind[i] != ParticleKind::Fluid || x[1] > Tank::kDepth - 3 * Tank::kSpacing) continue;
-      EXPECT_NEAR(b[i], 0.0, 1e-3) << to_string(kind);
-    }
+    expect_zero_inside(t, source_of(kind, t, 1e-3), kind);
   }
 }
 
@@ -63,12 +67,7 @@ TEST(PpeSource, SourceDensityKernelIsTheDensityTermsReference) {
     Tank t(num);
     ASSERT_NE(t.disc.kernels().ref_source_density.n0, t.disc.kernels().ref_density.n0);
     t.setup.numerics.mixed_source_gamma = 0.05;
-    const auto b = source_of(kind, t, 1e-3);
-    for (std::size_t i = 0; i < t.ps.size(); ++i) {
-      const auto& x = t.ps.position[i];
-      if (t.ps.kind[i] != ParticleKind::Fluid || x[1] > Tank::kDepth - 3 * Tank::kSpacing) continue;
-      EXPECT_NEAR(b[i], 0.0, 1e-3) << to_string(kind);
-    }
+    expect_zero_inside(t, source_of(kind, t, 1e-3), kind);
   }
 }
 
