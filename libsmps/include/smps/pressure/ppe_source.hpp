@@ -33,7 +33,7 @@ struct SourceInput {
     const std::vector<std::uint8_t>* where = nullptr;
     const std::vector<double>* start_density = nullptr;
     double n0 = 1.0;
-  } fallback;
+  } fallback{};
 };
 
 // (n^k_i - n0) / n0 of the density terms, n0 the source density kernel's.
