@@ -41,19 +41,24 @@ def mixed_corrected(gamma):
 DIVERGENCE_FREE = mixed_corrected(0)
 PROJECTION = ["numerics.position_correction=DENSITY_PROJECTION"]
 DISTRIBUTION = ["numerics.surface_rule=DISTRIBUTION"]
+# The recommended preset before it took the SPH quintic for its source's density term with the rational kernel
+# where the free surface cuts the quintic's support (the SMPS_PLUS+source-quintic+surface-fallback column): the
+# base of every column below that starts from SMPS_PLUS, so that each still shows what it measured.
+PLUS_9B4103F = ["numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: RATIONAL radius: 2.1}",
+                "numerics.source_density_surface_fallback=false"]
 # The base of the SMPS_PLUS+... columns: the recommended preset as it was before it moved its collision model
 # from 0.5 l0 to 0.9 l0 (the SMPS_PLUS+collision-0.9 column), took the centroid test beside the density test on
 # the free surface (SMPS_PLUS+collision-0.9+density-and-distribution), and then the corrected source, the density
 # projection, shifting and the centroid test alone (SMPS_PLUS); pinned so that each column still shows what its
 # option buys on the base it was measured on.
-PLUS = ["numerics.method=SMPS_PLUS", "numerics.collision_distance=0.5", "numerics.surface_rule=DENSITY_THRESHOLD",
+PLUS = PLUS_9B4103F + ["numerics.collision_distance=0.5", "numerics.surface_rule=DENSITY_THRESHOLD",
         "numerics.surface_neighbor_ratio=0.85", "numerics.ppe_source=MIXED_DIVERGENCE",
         "numerics.mixed_source_gamma=0.05", "numerics.position_correction=POSITION_CORRECTION_NONE",
         "numerics.shifting=SHIFTING_NONE", "numerics.wall_pressure=WALL_SOLVED", "numerics.fallback_det_ratio=0.2",
         "numerics.viscous_laplacian=VISCOUS_LAPLACIAN_MPS"]
 # The recommended preset before it took the local viscous Laplacian (f7062bf), the base of the columns that take
 # one of its parts away.
-PLUS_F7062BF = ["numerics.method=SMPS_PLUS", "numerics.viscous_laplacian=VISCOUS_LAPLACIAN_MPS"]
+PLUS_F7062BF = PLUS_9B4103F + ["numerics.viscous_laplacian=VISCOUS_LAPLACIAN_MPS"]
 GRADIENT_DUMMIES = ["numerics.wall_pressure=WALL_SOLVED_GRADIENT_DUMMIES"]
 EARLY_FALLBACK = ["numerics.fallback_det_ratio=0.8"]
 
@@ -156,32 +161,33 @@ TECHNIQUES = {
     "SMPS_PLUS-local-laplacian": PLUS_F7062BF,
     # The preset as it is now, with the shifted particle's velocity carried
     # along the local velocity gradient (Xu et al. 2009; Lind et al. 2012).
-    "SMPS_PLUS+shift-velocity-correction": ["numerics.method=SMPS_PLUS", "numerics.shifting_velocity_correction=true"],
+    "SMPS_PLUS+shift-velocity-correction": PLUS_9B4103F + ["numerics.shifting_velocity_correction=true"],
     # The preset with the density term of its source taken with the SPH
     # quintic (3 l0), smooth where the rational kernel's kink at re makes a
     # strained lattice's density jump; and with the same kernel for every
     # number density, the surface test's included.
-    "SMPS_PLUS+source-quintic": ["numerics.method=SMPS_PLUS",
-                                 "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}"],
-    "SMPS_PLUS+density-quintic": ["numerics.method=SMPS_PLUS",
-                                  "numerics.density_kernel={type: SPH_QUINTIC radius: 3.0}"],
+    "SMPS_PLUS+source-quintic": PLUS_9B4103F + [
+        "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}"],
+    "SMPS_PLUS+density-quintic": PLUS_9B4103F + [
+        "numerics.density_kernel={type: SPH_QUINTIC radius: 3.0}",
+        "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}"],
     # ... the source's quintic with the collision model blind to the local
     # linear flow: the two events at which the elliptical drop's whole
     # pressure jumps (a density shell crossing re, the rows reaching the
     # collision distance) both gone.
-    "SMPS_PLUS+source-quintic+non-affine-collision": [
-        "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
+    "SMPS_PLUS+source-quintic+non-affine-collision": PLUS_9B4103F + [
+        "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.collision_velocity=COLLISION_NON_AFFINE"],
     # ... at half the preset's Courant number (0.1): the elliptical drop's
     # semi-axis and area both within the bounds.
-    "SMPS_PLUS+source-quintic+non-affine-collision+courant-0.1": [
-        "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
+    "SMPS_PLUS+source-quintic+non-affine-collision+courant-0.1": PLUS_9B4103F + [
+        "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.collision_velocity=COLLISION_NON_AFFINE", "numerics.courant=0.1"],
     # ... the source's quintic only where the free surface leaves its support
     # whole, the rational kernel's density within 3 l0 of the surface: the
     # tank at rest no longer closes up its top rows.
-    "SMPS_PLUS+source-quintic+surface-fallback": [
-        "numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
+    "SMPS_PLUS+source-quintic+surface-fallback": PLUS_9B4103F + [
+        "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.source_density_surface_fallback=true"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]

@@ -28,7 +28,9 @@ DESCRIPTIONS = {
                  "Adami, Hu and Adams 2012) + the viscous Laplacian over the particle's own second moment (the free "
                  "surface's missing neighbours taken out of its normalisation) + hydrostatic dummies in the pressure gradient + the scalar "
                  "gradient's fallback from det ratio 0.8 + the gradient's own pressure as its reference on the "
-                 "free surface (the same as the paper's minimum unless negative pressure is kept)",
+                 "free surface (the same as the paper's minimum unless negative pressure is kept) + the SPH quintic "
+                 "(3 l0) for the source's density term, with the rational kernel's wherever the free surface "
+                 "cuts the quintic's support",
     "MPS+kernel": "MPS gradient with the modified quintic kernel (3.6 l0): the kernel half of SMPS",
     "SMPS-gradient": "symmetric gradient with the rational kernel (2.1 l0): the gradient half of SMPS",
     "SMPS-own-ref": "SMPS with the gradient subtracting p_i rather than the neighbourhood minimum p_i_min "

@@ -401,13 +401,14 @@ TEST(Validate, MessagesNameTheFieldAndTheValue) {
   t = s;
   t.numerics.courant = std::nan("");
   EXPECT_EQ(first(t).rfind("numerics.courant: must be in (0, 1]", 0), 0u) << "NaN fails too";
-  // A fallback to the density kernel from the density kernel itself does nothing: said, not ignored.
+  // A fallback from the density kernel to itself is a no-op, not an error:
+  // SMPS_PLUS turns it on, and a scene that takes one kernel for every
+  // number density must still load.
   t = s;
   t.numerics.source_density_surface_fallback = true;
-  EXPECT_EQ(first(t), "numerics.source_density_surface_fallback: falls back to the density kernel, so it needs "
-                      "numerics.source_density_kernel set to another kernel");
+  EXPECT_TRUE(smps::validate(t).empty());
   t.numerics.source_density_kernel = t.numerics.density_kernel;
-  EXPECT_EQ(first(t).rfind("numerics.source_density_surface_fallback:", 0), 0u) << first(t);
+  EXPECT_TRUE(smps::validate(t).empty());
 }
 
 TEST(LoadSceneFile, ValidationProblemsPointAtTheLineThatSetTheField) {

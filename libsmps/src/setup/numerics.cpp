@@ -213,6 +213,18 @@ NumericsConfig method_preset(Method method) {
     // same as the paper's minimum while p >= 0, without which a patch under
     // tension is pushed apart from its surface.
     n.gradient_reference = PressureReference::MinimumInterior;
+    // The density term of the source over the SPH quintic (3 l0), smooth
+    // where the rational kernel's kink at re makes a strained lattice's
+    // density jump, and over the rational kernel wherever the free surface
+    // cuts the quintic's support, where the quintic's term closes up the rows
+    // under the surface of a tank at rest. The paper's drop against
+    // interFoam at D0/40: 2.5 % (3.3 % before); the rotating patch under
+    // tension keeps its kinetic energy within 5 % to 5 s (4.1 s); the tank's
+    // pressure error over 20,000 steps 0.93 % on average (0.48 %), within
+    // the 1 % (docs/TECHNIQUES.md, column
+    // SMPS_PLUS+source-quintic+surface-fallback).
+    n.source_density_kernel = KernelSpec{KernelType::SphQuintic, 3.0};
+    n.source_density_surface_fallback = true;
   }
   return n;
 }

@@ -100,9 +100,6 @@ void check_numerics(Problems& p, const NumericsConfig& n) {
   check_kernel(p, "numerics.gradient_kernel", n.gradient_kernel, 1.0, true);
   if (n.source_density_kernel)
     check_kernel(p, "numerics.source_density_kernel", *n.source_density_kernel, 1.0, false);
-  if (n.source_density_surface_fallback && (!n.source_density_kernel || *n.source_density_kernel == n.density_kernel))
-    p.add("numerics.source_density_surface_fallback",
-          "falls back to the density kernel, so it needs numerics.source_density_kernel set to another kernel");
   p.open_open("numerics.fallback_det_ratio", n.fallback_det_ratio, 0.0, 1.0);
   p.open_closed("numerics.ppe_relaxation", n.ppe_relaxation, 0.0, 1.0);
   p.non_negative("numerics.mixed_source_gamma", n.mixed_source_gamma);

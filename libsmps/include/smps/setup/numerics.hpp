@@ -91,7 +91,8 @@ struct NumericsConfig {
   // Where a free-surface particle lies within the source density kernel's
   // support, the density term of a fluid particle reads the density kernel's
   // number density (and n0) instead: with the SPH quintic's term there, the
-  // rows under the surface of a tank at rest close up.
+  // rows under the surface of a tank at rest close up. Where the two kernels
+  // coincide it changes nothing.
   bool source_density_surface_fallback = false;
   GradientScheme gradient = GradientScheme::Symmetric;
   GradientFallback gradient_fallback = GradientFallback::Scalar;
