@@ -156,13 +156,13 @@ TECHNIQUES = {
     # linear flow: the elliptical drop's rows, 0.6 l0 apart along its axis of
     # compression, are no longer stopped as if they collided.
     "SMPS_PLUS+non-affine-collision": PLUS_F7062BF + ["numerics.collision_velocity=COLLISION_NON_AFFINE"],
-    # The preset as it is now with the standard viscous Laplacian: the preset
+    # The preset of 9b4103f with the standard viscous Laplacian: the preset
     # of f7062bf, what the local Laplacian buys.
     "SMPS_PLUS-local-laplacian": PLUS_F7062BF,
-    # The preset as it is now, with the shifted particle's velocity carried
+    # The preset of 9b4103f, with the shifted particle's velocity carried
     # along the local velocity gradient (Xu et al. 2009; Lind et al. 2012).
     "SMPS_PLUS+shift-velocity-correction": PLUS_9B4103F + ["numerics.shifting_velocity_correction=true"],
-    # The preset with the density term of its source taken with the SPH
+    # The preset of 9b4103f with the density term of its source taken with the SPH
     # quintic (3 l0), smooth where the rational kernel's kink at re makes a
     # strained lattice's density jump; and with the same kernel for every
     # number density, the surface test's included.
@@ -185,7 +185,7 @@ TECHNIQUES = {
         "numerics.collision_velocity=COLLISION_NON_AFFINE", "numerics.courant=0.1"],
     # ... the source's quintic only where the free surface leaves its support
     # whole, the rational kernel's density within 3 l0 of the surface: the
-    # tank at rest no longer closes up its top rows.
+    # tank at rest no longer closes up its top rows. The preset as it is now.
     "SMPS_PLUS+source-quintic+surface-fallback": PLUS_9B4103F + [
         "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.source_density_surface_fallback=true"],
@@ -358,9 +358,10 @@ def write_page(data, path):
          "dummies in the gradient and the fallback from det ratio 0.8) made the preset of f7062bf, which "
          "`SMPS_PLUS-local-laplacian` is; `SMPS_PLUS-shifting`, `SMPS_PLUS-projection` and "
          "`SMPS_PLUS-corrected-source` (the mixed source uncorrected, gamma 0.05) take one of those away from it, "
-         "and `SMPS_PLUS+non-affine-collision` adds `COLLISION_NON_AFFINE` to it; the `SMPS_PLUS` row is the "
-         "preset as it is now, the preset of f7062bf with the viscous Laplacian over each particle's own second "
-         "moment (`VISCOUS_LAPLACIAN_LOCAL`).",
+         "and `SMPS_PLUS+non-affine-collision` adds `COLLISION_NON_AFFINE` to it; the preset of f7062bf with the "
+         "viscous Laplacian over each particle's own second moment (`VISCOUS_LAPLACIAN_LOCAL`) is the preset of "
+         "9b4103f, the base of the columns from `SMPS_PLUS+shift-velocity-correction` on; "
+         "`SMPS_PLUS+source-quintic+surface-fallback` is the `SMPS_PLUS` row, the preset as it is now.",
          "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
          "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
          "## Errors", "",
