@@ -36,7 +36,10 @@ def _cell(r):
     last = r["events"][-1] if r.get("events") else None
     if last and last["what"] != r["failed_first"] and r["status"] == "failed":
         then = f"; smps-run stopped at {f(last['time'], '.4g')} s: {last['what']}"
-    return f"{f(t, '.4g')} s{extra}: {r['failed_first']} ({r['steps']} steps run{idle}{then})"
+    # A run still "running" in its record did not finish its step within the runner's 30 s after the stop
+    # signal (a blown-up step's solve can take that long) and was killed before it wrote its final record.
+    steps = "killed in its last step, steps not recorded" if r["status"] == "running" else f"{r['steps']} steps run"
+    return f"{f(t, '.4g')} s{extra}: {r['failed_first']} ({steps}{idle}{then})"
 
 
 def _closest_surviving(data):
