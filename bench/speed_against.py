@@ -9,6 +9,7 @@ particle tanks of the scaling series (AMG_PCG) on two.
   bench/speed_against.py --baseline /tmp/base/bin/smps-run            # every case, 5 repeats
   bench/speed_against.py --baseline OLD --cases hydrostatic_2d,dam_break_2d  # the shipped sizes only
   bench/speed_against.py --baseline OLD --binary NEW --repeats 7 --out bench/results/speed_against.json
+  bench/speed_against.py --baseline OLD --cases dam_break_2d --methods SMPS_PLUS  # what a preset change costs
 
 A baseline binary is built from another commit the usual way, e.g.
   git worktree add /tmp/base COMMIT && cmake -S /tmp/base -B /tmp/base/build -DCMAKE_BUILD_TYPE=Release \\
@@ -80,6 +81,9 @@ def main(argv=None):
                    help="this build's smps-run (default build/bin/smps-run)")
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--cases", default=",".join(CASES))
+    p.add_argument("--methods", default=",".join(METHODS),
+                   help="numerics.method values; SMPS_PLUS compares the two builds' presets, which differ where "
+                        "the preset moved")
     p.add_argument("--baseline-name", default="", help="what the baseline is (e.g. its commit), for the report")
     p.add_argument("--out", default=None,
                    help="write the table as JSON here too (bench/results/speed_against.json goes into "
@@ -92,7 +96,7 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as tmp:
         for case in args.cases.split(","):
             scene, overrides, threads = CASES[case]
-            for method in METHODS:
+            for method in args.methods.split(","):
                 times = {"baseline": [], "this": []}
                 memory = {"baseline": [], "this": []}
                 for rep in range(args.repeats):
