@@ -189,6 +189,14 @@ TECHNIQUES = {
     "SMPS_PLUS+source-quintic+surface-fallback": PLUS_9B4103F + [
         "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.source_density_surface_fallback=true"],
+    # ... with the collision model blind to the local linear flow: on the
+    # source quintic alone it took the elliptical drop's b error to 0.24 %
+    # but let the tank at rest gain energy. On the preset as it is now the
+    # tank stays under its bound and b falls to 0.43 %, but the paper's drop
+    # loses its 3 % (5.3 % at D0/30).
+    "SMPS_PLUS+source-quintic+surface-fallback+non-affine-collision": PLUS_9B4103F + [
+        "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
+        "numerics.source_density_surface_fallback=true", "numerics.collision_velocity=COLLISION_NON_AFFINE"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
