@@ -16,7 +16,7 @@ A baseline binary is built from another commit the usual way, e.g.
       -DSMPS_BUILD_SERVICE=OFF && cmake --build /tmp/base/build --target smps-run -j2
 
 The scenes use only options both binaries know: the 2D hydrostatic tank and dam break as shipped, with the
-method set (MPS, SMPS) and dt capped so that both take the same steps."""
+method set (MPS and SMPS unless --methods names others) and dt capped so that both take the same steps."""
 
 import argparse
 import datetime
