@@ -308,6 +308,15 @@ TEST(ToSetup, SourceDensityKernelIsTheDensityKernelUnlessSet) {
   EXPECT_TRUE(smps::validate(fallback).empty());
 }
 
+TEST(ToSetup, SurfaceCompressedInteriorIsOffUnlessSet) {
+  smps::v1::Scene scene = smps::parse_scene_text(kMinimal, "s");
+  EXPECT_FALSE(smps::to_setup(scene, "s").numerics.surface_compressed_interior);
+  smps::apply_override(scene, "numerics.surface_compressed_interior=true");
+  const smps::SceneSetup kept = smps::to_setup(scene, "s");
+  EXPECT_TRUE(kept.numerics.surface_compressed_interior);
+  EXPECT_TRUE(smps::validate(kept).empty());
+}
+
 TEST(ToSetup, ConvertsGeometryAndOutput) {
   const std::string text = std::string(kMinimal) + R"(
 gravity { y: -9.81 }

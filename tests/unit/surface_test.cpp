@@ -297,3 +297,41 @@ TEST(SprayGuard, FlagsNothingThatTheRuleLeavesInterior) {
       ->detect({t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n}, with_guard);
   EXPECT_EQ(plain, with_guard);
 }
+
+TEST(CompressedInterior, ChangesNothingOnATankAtRest) {
+  // Every particle the preset's rule flags on the lattice misses neighbours
+  // above it (n* < n0), so the rule's flags stand.
+  NumericsConfig plain = method_preset(Method::SmpsPlus);
+  NumericsConfig kept = plain;
+  kept.surface_compressed_interior = true;
+  Tank t(plain);
+  ASSERT_EQ(surface_flags(plain, t.disc, t.ps.kind, Tank::kSpacing),
+            surface_flags(kept, t.disc, t.ps.kind, Tank::kSpacing));
+}
+
+TEST(CompressedInterior, KeepsACompressedFluidParticleInTheEquation) {
+  // The same lattice with every number density above n0, as if squeezed:
+  // the centroid rule still flags the top row by its shape; the option
+  // takes every fluid particle off the surface and leaves the walls' flags.
+  NumericsConfig plain = method_preset(Method::SmpsPlus);
+  NumericsConfig kept = plain;
+  kept.surface_compressed_interior = true;
+  Tank t(plain);
+  std::vector<double> n(t.ps.size(), 1.01 * t.disc.kernels().ref_density.n0);
+  std::vector<std::uint8_t> rule, with_option;
+  const SurfaceInput<2> in{t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n};
+  make_surface_detector<2>(plain, t.disc.kernels(), Tank::kSpacing)->detect(in, rule);
+  const std::size_t count = make_surface_detector<2>(kept, t.disc.kernels(), Tank::kSpacing)->detect(in, with_option);
+  std::size_t top = 0, flagged = 0;
+  for (std::size_t i = 0; i < t.ps.size(); ++i) {
+    flagged += with_option[i];
+    if (t.ps.kind[i] == ParticleKind::Fluid) {
+      top += t.top_row(i) && rule[i];
+      EXPECT_EQ(with_option[i], 0) << "fluid particle at " << t.ps.position[i].transpose();
+    } else {
+      EXPECT_EQ(with_option[i], rule[i]);
+    }
+  }
+  EXPECT_GT(top, 0u);
+  EXPECT_EQ(count, flagged);
+}

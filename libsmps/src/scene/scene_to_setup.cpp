@@ -127,6 +127,7 @@ NumericsConfig to_numerics(const v1::Numerics& n) {
   if (n.has_surface_neighbor_ratio()) c.surface_neighbor_ratio = n.surface_neighbor_ratio();
   if (n.has_surface_centroid_offset()) c.surface_centroid_offset = n.surface_centroid_offset();
   if (n.has_spray_neighbor_ratio()) c.spray_neighbor_ratio = n.spray_neighbor_ratio();
+  if (n.has_surface_compressed_interior()) c.surface_compressed_interior = n.surface_compressed_interior();
   if (n.has_clip_negative_pressure()) c.clip_negative_pressure = n.clip_negative_pressure();
   if (n.has_collision()) c.collision = n.collision();
   if (n.has_collision_distance()) c.collision_distance = n.collision_distance();

@@ -1,5 +1,6 @@
 #include "smps/surface/surface_detector.hpp"
 
+#include "smps/surface/compressed_interior.hpp"
 #include "smps/surface/density_and_distribution.hpp"
 #include "smps/surface/density_threshold.hpp"
 #include "smps/surface/distribution_surface.hpp"
@@ -26,11 +27,9 @@ std::unique_ptr<SurfaceDetector<Dim>> make_rule(const NumericsConfig& num, const
   return std::make_unique<DensityAndDistributionSurface<Dim>>(density, c);
 }
 
-}  // namespace
-
 template <int Dim>
-std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig& num, const KernelSet& kernels,
-                                                            double l0) {
+std::unique_ptr<SurfaceDetector<Dim>> make_guarded_rule(const NumericsConfig& num, const KernelSet& kernels,
+                                                        double l0) {
   std::unique_ptr<SurfaceDetector<Dim>> rule = make_rule<Dim>(num, kernels, l0);
   // DENSITY_AND_DISTRIBUTION's own count test already flags every fluid
   // particle the guard would when it counts at the guard's ratio or above:
@@ -40,6 +39,16 @@ std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig
   if (num.spray_neighbor_ratio <= 0.0 || rule_counts) return rule;
   return std::make_unique<SprayGuardSurface<Dim>>(std::move(rule), num.spray_neighbor_ratio,
                                                   kernels.ref_density.neighbors);
+}
+
+}  // namespace
+
+template <int Dim>
+std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig& num, const KernelSet& kernels,
+                                                            double l0) {
+  std::unique_ptr<SurfaceDetector<Dim>> rule = make_guarded_rule<Dim>(num, kernels, l0);
+  if (!num.surface_compressed_interior) return rule;
+  return std::make_unique<CompressedInteriorSurface<Dim>>(std::move(rule), kernels.ref_density.n0);
 }
 
 template std::unique_ptr<SurfaceDetector<2>> make_surface_detector<2>(const NumericsConfig&, const KernelSet&, double);
