@@ -197,10 +197,11 @@ TECHNIQUES = {
     "SMPS_PLUS+source-quintic+surface-fallback+non-affine-collision": PLUS_9B4103F + [
         "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.source_density_surface_fallback=true", "numerics.collision_velocity=COLLISION_NON_AFFINE"],
-    # The preset as it is now, with a free-surface particle whose number
-    # density exceeds n0 kept in the pressure equation: two particles of a
-    # sheet closing on each other at p = 0 are parted by their own
-    # compression (the drop at 16 m/s without the collision model).
+    # The preset as it is now, with a fluid fragment squeezed together (fewer
+    # than half the lattice's neighbours, n* > n0) kept in the pressure
+    # equation: two particles of a sheet closing on each other at p = 0 are
+    # parted by their own compression (the drop at 16 m/s without the
+    # collision model).
     "SMPS_PLUS+compressed-interior": ["numerics.method=SMPS_PLUS", "numerics.surface_compressed_interior=true"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]

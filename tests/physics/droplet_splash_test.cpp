@@ -25,3 +25,36 @@ TEST(DropletSplash, SmpsRunsToTheEndWithoutClustering) {
   EXPECT_GT(width.back(), 1.0);
   std::printf("SMPS droplet: closest pair %.3f l0, D/D0(t*=3) = %.2f\n", closest, width.back());
 }
+
+// The stress suite's hardest drop (bench/smpsbench/stress_cases.py): 16 m/s,
+// eight times the scene's speed, D0 / l0 = 30, to t* = 3, with the collision
+// model off. The recommended preset alone brings a pair of the sheet it
+// ejects along the plate within 0.1 l0 (both particles on the free surface
+// at p = 0); with surface_compressed_interior the squeezed fragment stays in
+// the pressure equation, which parts it. Asserted at every step: no pair
+// closer than 0.1 l0 (there the rational kernel's weight, 2.1 / 0.1 - 1 = 20,
+// outweighs a whole lattice neighbourhood, n0 = 6.5). At every output: the
+// kinetic energy within 1.2 KE(0), the stress suite's blow-up criterion (the
+// physical gain is at most g D0 / V^2 = 0.04 % of KE(0), the drop's fall
+// through its own height); and no particle removed.
+TEST(DropletSplash, CompressedInteriorPartsTheSheetAt16MsWithoutTheCollisionModel) {
+  double closest = 1e9;
+  physics::StepCheck<2> check = [&](const Simulation<2>& sim) { closest = std::min(closest, sim.min_pair_distance()); };
+  const auto r = physics::run_scene("droplet_splash.pbtxt",
+                                    {"numerics.method=SMPS_PLUS", "numerics.surface_compressed_interior=true",
+                                     "numerics.collision=false", "spacing=0.0003333333333",
+                                     "fluid[0].velocity.uniform.y=-16", "output.diagnostics[0].reference_speed=16",
+                                     "output.diagnostics[1].reference_speed=16", "output.end_time=0.001875",
+                                     "output.output_interval=3.125e-05"},
+                                    check);
+  ASSERT_EQ(r.summary.status, RunStatus::Completed) << r.summary.reason;
+  EXPECT_EQ(r.summary.removed, 0u);
+  const auto ke = r.column("kinetic_energy");
+  ASSERT_GT(ke.size(), 50u);
+  double ke_ratio = 0.0;
+  for (double k : ke) ke_ratio = std::max(ke_ratio, k / ke.front());
+  std::printf("SMPS_PLUS + compressed interior, 16 m/s, no collision model: closest pair %.3f l0, KE max %.3f KE(0)\n",
+              closest, ke_ratio);
+  EXPECT_GT(closest, 0.1);
+  EXPECT_LE(ke_ratio, 1.2);
+}

@@ -302,6 +302,7 @@ TEST(CompressedInterior, ChangesNothingOnATankAtRest) {
   // Every particle the preset's rule flags on the lattice misses neighbours
   // above it (n* < n0), so the rule's flags stand.
   NumericsConfig plain = method_preset(Method::SmpsPlus);
+  plain.surface_compressed_interior = false;
   NumericsConfig kept = plain;
   kept.surface_compressed_interior = true;
   Tank t(plain);
@@ -309,11 +310,13 @@ TEST(CompressedInterior, ChangesNothingOnATankAtRest) {
             surface_flags(kept, t.disc, t.ps.kind, Tank::kSpacing));
 }
 
-TEST(CompressedInterior, KeepsACompressedFluidParticleInTheEquation) {
+TEST(CompressedInterior, LeavesASqueezedSurfaceWithFullNeighbourhoodsToItsRule) {
   // The same lattice with every number density above n0, as if squeezed:
-  // the centroid rule still flags the top row by its shape; the option
-  // takes every fluid particle off the surface and leaves the walls' flags.
+  // every fluid particle still has at least 8 of the lattice's 12
+  // neighbours, no fragment, so the rule's flags (the top row among them)
+  // stand.
   NumericsConfig plain = method_preset(Method::SmpsPlus);
+  plain.surface_compressed_interior = false;
   NumericsConfig kept = plain;
   kept.surface_compressed_interior = true;
   Tank t(plain);
@@ -321,17 +324,27 @@ TEST(CompressedInterior, KeepsACompressedFluidParticleInTheEquation) {
   std::vector<std::uint8_t> rule, with_option;
   const SurfaceInput<2> in{t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n};
   make_surface_detector<2>(plain, t.disc.kernels(), Tank::kSpacing)->detect(in, rule);
-  const std::size_t count = make_surface_detector<2>(kept, t.disc.kernels(), Tank::kSpacing)->detect(in, with_option);
-  std::size_t top = 0, flagged = 0;
-  for (std::size_t i = 0; i < t.ps.size(); ++i) {
-    flagged += with_option[i];
-    if (t.ps.kind[i] == ParticleKind::Fluid) {
-      top += t.top_row(i) && rule[i];
-      EXPECT_EQ(with_option[i], 0) << "fluid particle at " << t.ps.position[i].transpose();
-    } else {
-      EXPECT_EQ(with_option[i], rule[i]);
-    }
-  }
+  make_surface_detector<2>(kept, t.disc.kernels(), Tank::kSpacing)->detect(in, with_option);
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < t.ps.size(); ++i) top += t.top_row(i) && rule[i];
   EXPECT_GT(top, 0u);
-  EXPECT_EQ(count, flagged);
+  EXPECT_EQ(rule, with_option);
+}
+
+TEST(CompressedInterior, KeepsASqueezedFragmentInTheEquation) {
+  // The squeezed spray pair has n* above n0 (w = 2.1 / 0.276 - 1 = 6.6 from
+  // its partner alone, n0 = 6.5) and 2 neighbours: the guard flags it, the
+  // option keeps it in the equation; the third particle, n* < n0, stays on
+  // the surface.
+  NumericsConfig num = method_preset(Method::SmpsPlus);
+  num.surface_compressed_interior = false;
+  const Cluster plain(num, kSqueezedSpray);
+  num.surface_compressed_interior = true;
+  const Cluster kept(num, kSqueezedSpray);
+  const double n0 = kept.kernels.ref_density.n0;
+  ASSERT_GT(kept.n[0], n0);
+  ASSERT_GT(kept.n[1], n0);
+  ASSERT_LT(kept.n[2], n0);
+  EXPECT_EQ(plain.surface(), (std::vector<std::uint8_t>{1, 1, 1}));
+  EXPECT_EQ(kept.surface(), (std::vector<std::uint8_t>{0, 0, 1}));
 }

@@ -48,7 +48,8 @@ std::unique_ptr<SurfaceDetector<Dim>> make_surface_detector(const NumericsConfig
                                                             double l0) {
   std::unique_ptr<SurfaceDetector<Dim>> rule = make_guarded_rule<Dim>(num, kernels, l0);
   if (!num.surface_compressed_interior) return rule;
-  return std::make_unique<CompressedInteriorSurface<Dim>>(std::move(rule), kernels.ref_density.n0);
+  return std::make_unique<CompressedInteriorSurface<Dim>>(std::move(rule), kernels.ref_density.n0,
+                                                     kernels.ref_density.neighbors);
 }
 
 template std::unique_ptr<SurfaceDetector<2>> make_surface_detector<2>(const NumericsConfig&, const KernelSet&, double);

@@ -122,8 +122,9 @@ struct NumericsConfig {
   // Fluid with fewer neighbours than this fraction of the lattice's is on
   // the surface whatever the rule says (spray); 0 = off.
   double spray_neighbor_ratio = 0.0;
-  // A fluid particle with n* > n0 is interior whatever the rule and the
-  // guard say (surface/compressed_interior.hpp).
+  // A fluid fragment (fewer than half the lattice's neighbours) with
+  // n* > n0 is interior whatever the rule and the guard say
+  // (surface/compressed_interior.hpp).
   bool surface_compressed_interior = false;
   bool clip_negative_pressure = true;
   bool collision = false;

@@ -1,17 +1,20 @@
 #pragma once
-// On top of every other rule (the spray guard included): a fluid particle
-// whose number density exceeds the lattice's n0 is interior. The Dirichlet
-// condition p = 0 stands for the fluid's boundary with the air, where a
-// particle misses neighbours and n < n0; a particle with more than a full
-// neighbourhood is not there, whatever the shape of its neighbourhood says.
-// A rule by the neighbourhood's shape alone (DISTRIBUTION) flags every
-// particle of a sheet one or two particles thick, and there two particles
-// closing on each other at p = 0 meet nothing in the pressure equation that
-// parts them: the sheet ejected by the drop at 16 m/s, without the collision
-// model, brings such a pair within 0.02 l0. Kept in the equation, the pair's
-// own compression gives it the pressure that parts it (numerics
-// .surface_compressed_interior; Koshizuka and Oka's own test, n < beta n0,
-// flags no such particle).
+// On top of every other rule (the spray guard included): a fluid fragment
+// squeezed together is interior. A rule by the neighbourhood's shape
+// (DISTRIBUTION) and the spray guard flag every particle of a sheet one or
+// two particles thick, and there two particles closing on each other at
+// p = 0 meet nothing in the pressure equation that parts them: the sheet
+// that the drop at 16 m/s ejects along the plate, without the collision
+// model, brings such a pair within 0.08 l0. A fluid particle with fewer
+// than half the lattice's neighbours within the density radius (a fragment:
+// no particle of the interior or of a resting surface has so few; the top
+// row of a lattice has 8 of 12) whose number density still exceeds the
+// lattice's n0 is squeezed, not at the fluid's edge with the air, where p = 0
+// belongs: kept in the equation, its own compression parts the pair
+// (numerics.surface_compressed_interior). A resting surface is left to its
+// rule: kept in the equation whenever n* > n0, the top row of the tank at
+// rest raises its pressure error over 20,000 steps from 0.93 % to 1.01 % of
+// rho g H.
 #include <memory>
 
 #include "smps/surface/surface_detector.hpp"
@@ -21,10 +24,13 @@ namespace smps {
 template <int Dim>
 class CompressedInteriorSurface final : public SurfaceDetector<Dim> {
  public:
-  // rule: the surface rule (with its guard); n0: the density kernel's
-  // lattice number density.
-  CompressedInteriorSurface(std::unique_ptr<SurfaceDetector<Dim>> rule, double n0)
-      : rule_(std::move(rule)), n0_(n0) {}
+  // Fragments: fewer than this fraction of the lattice's neighbours.
+  static constexpr double kFragmentNeighborRatio = 0.5;
+
+  // rule: the surface rule (with its guard); n0, n0_neighbors: the density
+  // kernel's lattice number density and neighbour count.
+  CompressedInteriorSurface(std::unique_ptr<SurfaceDetector<Dim>> rule, double n0, int n0_neighbors)
+      : rule_(std::move(rule)), n0_(n0), count_limit_(kFragmentNeighborRatio * n0_neighbors) {}
 
   std::size_t detect(const SurfaceInput<Dim>& in, std::vector<std::uint8_t>& flag) override;
   const char* name() const override { return rule_->name(); }
@@ -32,6 +38,7 @@ class CompressedInteriorSurface final : public SurfaceDetector<Dim> {
  private:
   std::unique_ptr<SurfaceDetector<Dim>> rule_;
   double n0_;
+  double count_limit_;
 };
 
 extern template class CompressedInteriorSurface<2>;
