@@ -29,8 +29,8 @@ REPO = os.path.dirname(HERE)
 NOISE_FROM = 1.0  # s: pressure noise is measured after the start-up from p = 0
 
 
-def run_one(binary, case, method, solver, out_dir, extra, threads, timeout, stop_early):
-    overrides = case.settings() + extra + METHODS[method] + SOLVERS[solver]
+def run_one(binary, case, method, solver, out_dir, extra, threads, timeout, stop_early, settings=()):
+    overrides = case.settings() + extra + METHODS[method] + SOLVERS[solver] + list(settings)
     watch = instability.stop_watch(case.l0, case.energy_limit) if stop_early else None
     r = run_smps(binary, case.scene, out_dir, overrides, threads=threads, timeout=timeout, watch=watch)
     s = instability.evaluate(r, case.l0, case.energy_limit, case.walls, case.energy_label)
@@ -65,6 +65,9 @@ def parse_args(argv):
     p.add_argument("--docs", default=os.path.join(REPO, "docs"))
     p.add_argument("--binary", default=None)
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a scene setting for every run, after the method's (repeatable): an option measured on "
+                        "the presets, e.g. --set numerics.surface_compressed_interior=true --out DIR")
     p.add_argument("--timeout", type=float, default=900)
     p.add_argument("--report-only", action="store_true", help="rewrite docs/VALIDATION.md from OUT/stability.json")
     p.add_argument("--merge", action="store_true",
@@ -98,7 +101,7 @@ def main(argv=None):
         case = by_name[name]
         for m in methods:
             d = os.path.join(out, "runs", "stability", f"{case.name}_{m}")
-            s = run_one(binary, case, m, args.solver, d, [], args.threads, args.timeout, case.stop_early)
+            s = run_one(binary, case, m, args.solver, d, [], args.threads, args.timeout, case.stop_early, args.set)
             s.update({"case": case.name, "title": case.title, "method": m, "solver": args.solver, "sweep": "",
                       "value": None, "energy_criterion": case.energy_label})
             rows.append(s)
@@ -113,7 +116,7 @@ def main(argv=None):
             for m in methods:
                 for label, value, extra in stress_cases.sweep_runs(case):
                     d = os.path.join(out, "runs", "stability", f"sweep_{case.name}_{m}_{value:g}")
-                    s = run_one(binary, case, m, args.solver, d, extra, args.threads, args.timeout, True)
+                    s = run_one(binary, case, m, args.solver, d, extra, args.threads, args.timeout, True, args.set)
                     s.update({"case": case.name, "title": case.title, "method": m, "solver": args.solver,
                               "sweep": case.sweep, "value": value, "label": label,
                               "energy_criterion": case.energy_label})
@@ -125,7 +128,7 @@ def main(argv=None):
     data = {"meta": {"command": " ".join(["bench/stability.py"] + (argv if argv is not None else sys.argv[1:])),
                      "date": datetime.datetime.now().isoformat(timespec="seconds"), "commit": git_commit(),
                      "binary_built": binary_built(binary), "cpu": cpu_model(), "cores": os.cpu_count(),
-                     "threads": args.threads, "solver": args.solver,
+                     "threads": args.threads, "solver": args.solver, "settings": args.set,
                      "pair_fraction": instability.PAIR_FRACTION, "noise_from": NOISE_FROM,
                      "total_seconds": time.monotonic() - started},
             "runs": rows}
