@@ -375,7 +375,10 @@ def write_page(data, path):
          "and `SMPS_PLUS+non-affine-collision` adds `COLLISION_NON_AFFINE` to it; the preset of f7062bf with the "
          "viscous Laplacian over each particle's own second moment (`VISCOUS_LAPLACIAN_LOCAL`) is the preset of "
          "9b4103f, the base of the columns from `SMPS_PLUS+shift-velocity-correction` on; "
-         "`SMPS_PLUS+source-quintic+surface-fallback` is the `SMPS_PLUS` row, the preset as it is now.",
+         "`SMPS_PLUS+source-quintic+surface-fallback` is the `SMPS_PLUS` row, the preset as it is now; "
+         "`SMPS_PLUS+compressed-interior` adds `surface_compressed_interior` to it (equal to it, figure for "
+         "figure, wherever no squeezed fragment forms: none does in these runs; the stress suite's drop at 16 m/s "
+         "without the collision model is where it acts).",
          "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
          "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
          "## Errors", "",
