@@ -45,7 +45,9 @@ DISTRIBUTION = ["numerics.surface_rule=DISTRIBUTION"]
 # where the free surface cuts the quintic's support (the SMPS_PLUS+source-quintic+surface-fallback column): the
 # base of every column below that starts from SMPS_PLUS, so that each still shows what it measured.
 PLUS_9B4103F = ["numerics.method=SMPS_PLUS", "numerics.source_density_kernel={type: RATIONAL radius: 2.1}",
-                "numerics.source_density_surface_fallback=false"]
+                "numerics.source_density_surface_fallback=false", "numerics.surface_compressed_interior=false"]
+# The recommended preset before it kept squeezed fragments in the pressure equation.
+PLUS_E5AF1BC = ["numerics.method=SMPS_PLUS", "numerics.surface_compressed_interior=false"]
 # The base of the SMPS_PLUS+... columns: the recommended preset as it was before it moved its collision model
 # from 0.5 l0 to 0.9 l0 (the SMPS_PLUS+collision-0.9 column), took the centroid test beside the density test on
 # the free surface (SMPS_PLUS+collision-0.9+density-and-distribution), and then the corrected source, the density
@@ -185,24 +187,24 @@ TECHNIQUES = {
         "numerics.collision_velocity=COLLISION_NON_AFFINE", "numerics.courant=0.1"],
     # ... the source's quintic only where the free surface leaves its support
     # whole, the rational kernel's density within 3 l0 of the surface: the
-    # tank at rest no longer closes up its top rows. The preset as it is now.
+    # tank at rest no longer closes up its top rows. The preset of e5af1bc.
     "SMPS_PLUS+source-quintic+surface-fallback": PLUS_9B4103F + [
         "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.source_density_surface_fallback=true"],
     # ... with the collision model blind to the local linear flow: on the
     # source quintic alone it took the elliptical drop's b error to 0.24 %
-    # but let the tank at rest gain energy. On the preset as it is now the
+    # but let the tank at rest gain energy. On the preset of e5af1bc the
     # tank stays under its bound and b falls to 0.43 %, but the paper's drop
     # loses its 3 % (5.3 % at D0/30).
     "SMPS_PLUS+source-quintic+surface-fallback+non-affine-collision": PLUS_9B4103F + [
         "numerics.source_density_kernel={type: SPH_QUINTIC radius: 3.0}",
         "numerics.source_density_surface_fallback=true", "numerics.collision_velocity=COLLISION_NON_AFFINE"],
-    # The preset as it is now, with a fluid fragment squeezed together (fewer
+    # The preset of e5af1bc with a fluid fragment squeezed together (fewer
     # than half the lattice's neighbours, n* > n0) kept in the pressure
     # equation: two particles of a sheet closing on each other at p = 0 are
     # parted by their own compression (the drop at 16 m/s without the
-    # collision model).
-    "SMPS_PLUS+compressed-interior": ["numerics.method=SMPS_PLUS", "numerics.surface_compressed_interior=true"],
+    # collision model). The preset as it is now.
+    "SMPS_PLUS+compressed-interior": PLUS_E5AF1BC + ["numerics.surface_compressed_interior=true"],
 }
 PRESETS = ["MPS", "SMPS", "SMPS_PLUS"]
 COLUMNS = PRESETS + list(TECHNIQUES)
@@ -375,10 +377,11 @@ def write_page(data, path):
          "and `SMPS_PLUS+non-affine-collision` adds `COLLISION_NON_AFFINE` to it; the preset of f7062bf with the "
          "viscous Laplacian over each particle's own second moment (`VISCOUS_LAPLACIAN_LOCAL`) is the preset of "
          "9b4103f, the base of the columns from `SMPS_PLUS+shift-velocity-correction` on; "
-         "`SMPS_PLUS+source-quintic+surface-fallback` is the `SMPS_PLUS` row, the preset as it is now; "
-         "`SMPS_PLUS+compressed-interior` adds `surface_compressed_interior` to it (equal to it, figure for "
-         "figure, wherever no squeezed fragment forms: none does in these runs; the stress suite's drop at 16 m/s "
-         "without the collision model is where it acts).",
+         "`SMPS_PLUS+source-quintic+surface-fallback` is the preset of e5af1bc, and "
+         "`SMPS_PLUS+compressed-interior` adds `surface_compressed_interior` to it: the `SMPS_PLUS` row, the "
+         "preset as it is now (equal to the one before, figure for figure, wherever no squeezed fragment forms: "
+         "none does in these runs; the stress suite's drop at 16 m/s without the collision model is where it "
+         "acts).",
          "- errors use the benchmark's norms (docs/BENCHMARKS.md, \"Error norms\"), PCG, one resolution per case; "
          "the ratio is to SMPS's error in the same case (below 1: the technique helps).", "",
          "## Errors", "",

@@ -193,6 +193,15 @@ NumericsConfig method_preset(Method method) {
     // are flung out (the 2D Lobovsky dam break).
     n.surface_rule = SurfaceRule::Distribution;
     n.spray_neighbor_ratio = 0.5;
+    // And a fluid fragment squeezed together (fewer than half the lattice's
+    // neighbours, n* > n0) kept in the pressure equation, whatever the rule
+    // and the guard say: the sheet that the drop at 16 m/s ejects along the
+    // plate is all fragments on the free surface, and without the collision
+    // model two of them closing at p = 0 came within 0.08 l0; with it the
+    // closest pair keeps 0.2 l0. No benchmark case forms such a fragment:
+    // their errors are the same to every digit (docs/TECHNIQUES.md, column
+    // SMPS_PLUS+compressed-interior).
+    n.surface_compressed_interior = true;
     // At the walls: the mirrored wall velocity in the viscous term (Adami, Hu
     // and Adams 2012), no slip on the wet face instead of at the wall
     // particles' centres, which halves the viscous drop's width error; in
