@@ -298,37 +298,29 @@ TEST(SprayGuard, FlagsNothingThatTheRuleLeavesInterior) {
   EXPECT_EQ(plain, with_guard);
 }
 
-TEST(CompressedInterior, ChangesNothingOnATankAtRest) {
-  // Every particle the preset's rule flags on the lattice misses neighbours
-  // above it (n* < n0), so the rule's flags stand.
+TEST(CompressedInterior, LeavesASurfaceWithFullNeighbourhoodsToItsRule) {
+  // On the tank's lattice, with its own number densities and with every one
+  // raised above n0 as if squeezed: every fluid particle has at least 8 of
+  // the lattice's 12 neighbours, no fragment, so the rule's flags (the top
+  // row among them) stand.
   NumericsConfig plain = method_preset(Method::SmpsPlus);
   plain.surface_compressed_interior = false;
   NumericsConfig kept = plain;
   kept.surface_compressed_interior = true;
   Tank t(plain);
-  ASSERT_EQ(surface_flags(plain, t.disc, t.ps.kind, Tank::kSpacing),
-            surface_flags(kept, t.disc, t.ps.kind, Tank::kSpacing));
-}
-
-TEST(CompressedInterior, LeavesASqueezedSurfaceWithFullNeighbourhoodsToItsRule) {
-  // The same lattice with every number density above n0, as if squeezed:
-  // every fluid particle still has at least 8 of the lattice's 12
-  // neighbours, no fragment, so the rule's flags (the top row among them)
-  // stand.
-  NumericsConfig plain = method_preset(Method::SmpsPlus);
-  plain.surface_compressed_interior = false;
-  NumericsConfig kept = plain;
-  kept.surface_compressed_interior = true;
-  Tank t(plain);
-  std::vector<double> n(t.ps.size(), 1.01 * t.disc.kernels().ref_density.n0);
-  std::vector<std::uint8_t> rule, with_option;
-  const SurfaceInput<2> in{t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n};
-  make_surface_detector<2>(plain, t.disc.kernels(), Tank::kSpacing)->detect(in, rule);
-  make_surface_detector<2>(kept, t.disc.kernels(), Tank::kSpacing)->detect(in, with_option);
-  std::size_t top = 0;
-  for (std::size_t i = 0; i < t.ps.size(); ++i) top += t.top_row(i) && rule[i];
-  EXPECT_GT(top, 0u);
-  EXPECT_EQ(rule, with_option);
+  std::vector<double> n;
+  number_density(t.disc.pairs(), t.disc.kernels().density, n);
+  for (const double squeeze : {0.0, 1.01}) {
+    if (squeeze > 0.0) n.assign(t.ps.size(), squeeze * t.disc.kernels().ref_density.n0);
+    std::vector<std::uint8_t> rule, with_option;
+    const SurfaceInput<2> in{t.disc.pairs(), t.disc.kernels().density, t.ps.kind, n};
+    make_surface_detector<2>(plain, t.disc.kernels(), Tank::kSpacing)->detect(in, rule);
+    make_surface_detector<2>(kept, t.disc.kernels(), Tank::kSpacing)->detect(in, with_option);
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < t.ps.size(); ++i) top += t.top_row(i) && rule[i];
+    EXPECT_GT(top, 0u);
+    EXPECT_EQ(rule, with_option) << "n* = " << (squeeze > 0.0 ? "1.01 n0" : "the lattice's");
+  }
 }
 
 TEST(CompressedInterior, KeepsASqueezedFragmentInTheEquation) {

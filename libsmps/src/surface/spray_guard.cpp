@@ -9,12 +9,8 @@ std::size_t SprayGuardSurface<Dim>::detect(const SurfaceInput<Dim>& in, std::vec
   const std::size_t surface = rule_->detect(in, flag);
   const std::size_t np = in.pairs.list().size();
   return surface + parallel_sum<std::size_t>(np, [&](std::size_t i) -> std::size_t {
-    if (flag[i] || in.kind[i] != ParticleKind::Fluid) return 0;
-    int count = 0;
-    Pair<Dim> p;
-    for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k)
-      count += in.pairs.within(in.density, i, k, p) && p.d < in.density.radius();
-    if (count >= count_limit_) return 0;
+    if (flag[i] || in.kind[i] != ParticleKind::Fluid || neighbors_within_density_radius(in, i) >= count_limit_)
+      return 0;
     flag[i] = 1;
     return 1;
   });

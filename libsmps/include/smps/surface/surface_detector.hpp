@@ -21,6 +21,17 @@ struct SurfaceInput {
   const std::vector<double>& number_density;  // with the density kernel
 };
 
+// Particle i's neighbours within the density kernel's radius: the count
+// test of the spray guard and of the squeezed fragments.
+template <int Dim>
+int neighbors_within_density_radius(const SurfaceInput<Dim>& in, std::size_t i) {
+  int count = 0;
+  Pair<Dim> p;
+  for (std::uint32_t k = in.pairs.list().begin(i); k < in.pairs.list().end(i); ++k)
+    count += in.pairs.within(in.density, i, k, p) && p.d < in.density.radius();
+  return count;
+}
+
 template <int Dim>
 class SurfaceDetector {
  public:
