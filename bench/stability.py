@@ -29,8 +29,8 @@ REPO = os.path.dirname(HERE)
 NOISE_FROM = 1.0  # s: pressure noise is measured after the start-up from p = 0
 
 
-def run_one(binary, case, method, solver, out_dir, extra, threads, timeout, stop_early, settings=()):
-    overrides = case.settings() + extra + METHODS[method] + SOLVERS[solver] + list(settings)
+def run_one(binary, case, method, solver, out_dir, extra, threads, timeout, stop_early):
+    overrides = case.settings() + METHODS[method] + SOLVERS[solver] + extra
     watch = instability.stop_watch(case.l0, case.energy_limit) if stop_early else None
     r = run_smps(binary, case.scene, out_dir, overrides, threads=threads, timeout=timeout, watch=watch)
     s = instability.evaluate(r, case.l0, case.energy_limit, case.walls, case.energy_label)
@@ -101,7 +101,7 @@ def main(argv=None):
         case = by_name[name]
         for m in methods:
             d = os.path.join(out, "runs", "stability", f"{case.name}_{m}")
-            s = run_one(binary, case, m, args.solver, d, [], args.threads, args.timeout, case.stop_early, args.set)
+            s = run_one(binary, case, m, args.solver, d, args.set, args.threads, args.timeout, case.stop_early)
             s.update({"case": case.name, "title": case.title, "method": m, "solver": args.solver, "sweep": "",
                       "value": None, "energy_criterion": case.energy_label})
             rows.append(s)
@@ -116,7 +116,7 @@ def main(argv=None):
             for m in methods:
                 for label, value, extra in stress_cases.sweep_runs(case):
                     d = os.path.join(out, "runs", "stability", f"sweep_{case.name}_{m}_{value:g}")
-                    s = run_one(binary, case, m, args.solver, d, extra, args.threads, args.timeout, True, args.set)
+                    s = run_one(binary, case, m, args.solver, d, extra + args.set, args.threads, args.timeout, True)
                     s.update({"case": case.name, "title": case.title, "method": m, "solver": args.solver,
                               "sweep": case.sweep, "value": value, "label": label,
                               "energy_criterion": case.energy_label})
